@@ -4,6 +4,7 @@
 
 #include <cellframe/kinematics.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "cellframe_test.hpp"
@@ -130,6 +131,20 @@ TEST_P(KinematicsPreset, ForwardInverseForwardOver100000RandomJointSets) {
             worst_mm = std::max(worst_mm, cf::translation_distance_mm(Ts, T));
             worst_deg = std::max(worst_deg, cf::rotation_distance_deg(Ts, T));
             EXPECT_EQ(s.within_limits, robot.within_limits(s.joints_deg));
+            // IK's in-place CONFIG is config_of() of its joints (turns 0: turn joints wrapped
+            // into (−180, 180], the others into their limit range's centre ± 180)
+            const auto ds = robot.singularity_distances(s.joints_deg);
+            if (ds.shoulder_mm > 1e-6 && ds.elbow_deg > 1e-6) {
+                ASSERT_EQ(s.config, robot.config_of(s.joints_deg)) << "case " << i;
+            }
+            for (std::size_t j = 0; j < 6; ++j) {
+                const auto& lim = robot.model().limits;
+                const auto& turns = robot.model().config_convention.turn_joints;
+                const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
+                const double centre = turn ? 0.0 : 0.5 * (lim.min_deg[j] + lim.max_deg[j]);
+                ASSERT_GT(s.joints_deg[j], centre - 180.0) << "case " << i << " J" << j + 1;
+                ASSERT_LE(s.joints_deg[j], centre + 180.0) << "case " << i << " J" << j + 1;
+            }
         }
         // the original joints are among the solutions (mod 360), with the same CONFIG letters;
         // skipped within 1e-3 deg of a wrist singularity, where J4/J6 are not unique

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cellframe/detail/atan2.hpp"
 #include "cellframe/error.hpp"
 #include "cellframe/frames.hpp"
 #include "cellframe/point.hpp"
@@ -136,6 +137,11 @@ public:
     }
 
 private:
+    friend class Robot;
+    // The next slot, filled in place by inverse kinematics (building an IkSolution on the stack and
+    // copying it costs a store-forwarding stall per solution). Precondition: size() < 8.
+    IkSolution& append_unchecked() noexcept { return items_[count_++]; }
+
     std::array<IkSolution, 8> items_{};
     std::size_t count_ = 0;
 };
@@ -166,6 +172,16 @@ namespace detail {
 [[nodiscard]] inline double wrap_deg_fast(double a) noexcept {
     double r = a - 360.0 * std::floor((a + 180.0) / 360.0);  // [−180, 180)
     if (r <= -180.0) r += 360.0;
+    return r;
+}
+
+/// wrap_deg for the inverse-kinematics inner loop: into (−180, 180], multiplying by 1/360 instead
+/// of dividing; the two corrections catch the rounding at the window's edges. Exact for any finite
+/// value (a − 360·k is computed as in wrap_deg_fast).
+[[nodiscard]] inline double wrap_deg_bounded(double a) noexcept {
+    double r = a - 360.0 * std::floor(a * (1.0 / 360.0) + 0.5);
+    if (r <= -180.0) r += 360.0;
+    if (r > 180.0) r -= 360.0;
     return r;
 }
 
@@ -301,13 +317,14 @@ private:
     };
     [[nodiscard]] ArmState arm_state(const std::array<double, 6>& theta) const noexcept;
     [[nodiscard]] Config config_from(const Joints& q, const ArmState& arm) const noexcept;
-    [[nodiscard]] double representative(double q_deg, int joint) const noexcept;
     [[nodiscard]] std::string reach_message(const Pose& world_T_flange) const;
 
     RobotModel model_;
     Pose base_T_world_;
     double k_ = 0.0;     // |forearm vector| = hypot(a2, c3)
     double psi3_ = 0.0;  // atan2(a2, c3)
+    double cos_psi3_ = 1.0, sin_psi3_ = 0.0;  // c3 / k, a2 / k
+    std::array<double, 6> rep_centre_{};  // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre
     std::array<double, 6> offset_rad_{};
 };
 
@@ -357,6 +374,13 @@ inline Robot::Robot(RobotModel model) : model_(std::move(model)) {
     base_T_world_ = model_.world_T_base.inverse();
     k_ = std::hypot(g.a2, g.c3);
     psi3_ = std::atan2(g.a2, g.c3);
+    cos_psi3_ = g.c3 / k_;
+    sin_psi3_ = g.a2 / k_;
+    for (std::size_t j = 0; j < 6; ++j) {
+        const auto& turns = model_.config_convention.turn_joints;
+        const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
+        rep_centre_[j] = turn ? 0.0 : 0.5 * (model_.limits.min_deg[j] + model_.limits.max_deg[j]);
+    }
 }
 
 inline std::array<double, 6> Robot::model_angles_rad(const Joints& q) const noexcept {
@@ -443,15 +467,6 @@ inline Config Robot::config_of(const Joints& q_deg) const {
     return config_from(q_deg, arm_state(model_angles_rad(q_deg)));
 }
 
-inline double Robot::representative(double q_deg, int joint) const noexcept {
-    const auto j = static_cast<std::size_t>(joint);
-    for (int t : model_.config_convention.turn_joints) {
-        if (t == joint) return detail::wrap_deg_fast(q_deg);
-    }
-    const double centre = 0.5 * (model_.limits.min_deg[j] + model_.limits.max_deg[j]);
-    return centre + detail::wrap_deg_fast(q_deg - centre);
-}
-
 inline bool Robot::within_limits(const Joints& q) const noexcept {
     for (std::size_t i = 0; i < 6; ++i) {
         if (!(q[i] >= model_.limits.min_deg[i] - tol::joint_limit_deg) ||
@@ -476,8 +491,12 @@ inline void Robot::check_limits(const Joints& q) const {
 }
 
 inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4_hint) const {
+    // Speed matters here (docs/performance.md): 19 atan2 per pose for b = 0 (20 otherwise), with
+    // detail::atan2_fast (≤ 3 ulp), and no sin/cos. cos/sin of θ1 and of θ2+θ3 follow from the geometry by the angle-sum identities; the
+    // second elbow and shoulder solutions reuse the first's angles (ε → −ε, γ → −γ, θ1 → θ1 + π).
     IkSolutions out;  // a Pose is finite by construction: nothing to check here
     const auto& g = model_.geometry;
+    constexpr double pi = std::numbers::pi;
     const Pose base_T_flange = base_T_world_ * world_T_flange;
     const Eigen::Matrix3d& R = base_T_flange.rotation();
     const Eigen::Vector3d C = base_T_flange.translation() - g.c4 * R.col(2);  // wrist centre
@@ -485,64 +504,86 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
     const double n2 = rho2 - g.b * g.b;
     if (n2 < 0.0) return out;  // inside the cylinder of radius |b| around J1: no shoulder angle exists
     const double n = std::sqrt(n2);
-    const double phi = std::atan2(C.y(), C.x());
+    const double v = C.z() - g.c1;
     const double two_c2k = 2.0 * g.c2 * k_;
+    double th1_front = 0.0;
     for (int shoulder = 0; shoulder < 2; ++shoulder) {
         const double xp = shoulder == 0 ? n : -n;
-        const double th1 = phi - std::atan2(g.b, xp);
-        // cos/sin θ1 without trigonometry: θ1 = φ − β with (cos β, sin β) = (x', b)/ρ
-        // (on the J1 axis itself θ1 is free; atan2 gave 0 or π for the two branches)
-        const double c1 = rho2 > 0.0 ? (C.x() * xp + C.y() * g.b) / rho2 : std::cos(th1);
-        const double s1 = rho2 > 0.0 ? (C.y() * xp - C.x() * g.b) / rho2 : std::sin(th1);
+        // θ1 = φ − β with (cos φ, sin φ) = (Cx, Cy)/ρ and (cos β, sin β) = (x', b)/ρ. On the J1 axis
+        // itself (ρ = 0, so b = 0) θ1 is free: 0 for the front branch, π for the back.
+        double c1 = 0.0, s1 = 0.0, th1 = 0.0;
+        if (rho2 > 0.0) {
+            c1 = (C.x() * xp + C.y() * g.b) / rho2;
+            s1 = (C.y() * xp - C.x() * g.b) / rho2;
+            th1 = (shoulder == 1 && g.b == 0.0) ? th1_front + pi : detail::atan2_fast(s1, c1);
+        } else {
+            c1 = shoulder == 0 ? 1.0 : -1.0;
+            th1 = shoulder == 0 ? 0.0 : pi;
+        }
+        if (shoulder == 0) th1_front = th1;
         const double u = xp - g.a1;
-        const double v = C.z() - g.c1;
         double cos_eps = (u * u + v * v - g.c2 * g.c2 - k_ * k_) / two_c2k;
         if (std::abs(cos_eps) > 1.0 + tol::ik_elbow_cos_slack) continue;
         cos_eps = std::clamp(cos_eps, -1.0, 1.0);
         const double sin_eps_abs = std::sqrt(std::max(0.0, 1.0 - cos_eps * cos_eps));
-        const double dir = std::atan2(u, v);
+        const double eps_abs = detail::atan2_fast(sin_eps_abs, cos_eps);
+        // θ2 = dir − γ: dir is the direction J2 → wrist centre from the vertical, γ the angle of the
+        // effective forearm's end seen from J2 relative to the upper arm, (gx, gy) its components.
+        const double gx = g.c2 + k_ * cos_eps, gy = k_ * sin_eps_abs;
+        const double gamma_abs = detail::atan2_fast(gy, gx);
+        const double dir = detail::atan2_fast(u, v);
+        const double dist = std::sqrt(u * u + v * v), glen = std::sqrt(gx * gx + gy * gy);
+        // cos/sin of (dir − ψ3) and of δ = |ε| − |γ|; θ2 + θ3 = (dir − ψ3) ± δ for the two elbows.
+        const double cdir = dist > 0.0 ? v / dist : std::cos(dir), sdir = dist > 0.0 ? u / dist : std::sin(dir);
+        const double cg = glen > 0.0 ? gx / glen : 1.0, sg = glen > 0.0 ? gy / glen : 0.0;
+        const double cdp = cdir * cos_psi3_ + sdir * sin_psi3_, sdp = sdir * cos_psi3_ - cdir * sin_psi3_;
+        const double cdelta = cos_eps * cg + sin_eps_abs * sg, sdelta = sin_eps_abs * cg - cos_eps * sg;
+        // Rows of (Rz(θ1)·Ry(θ2+θ3))ᵀ·R = Rz(θ4)·Ry(θ5)·Rz(θ6) (columns 0 and 2 are all that is
+        // needed): row 0 = c23·A − s23·R.row(2), row 1 = B, row 2 = s23·A + c23·R.row(2).
+        const double A0 = c1 * R(0, 0) + s1 * R(1, 0), A2 = c1 * R(0, 2) + s1 * R(1, 2);
+        const double B0 = -s1 * R(0, 0) + c1 * R(1, 0), B2 = -s1 * R(0, 2) + c1 * R(1, 2);
+        const bool front = xp >= 0.0;
+        const Arm arm = front ? Arm::Front : Arm::Back;
         for (int elbow = 0; elbow < 2; ++elbow) {
-            const double sin_eps = elbow == 0 ? sin_eps_abs : -sin_eps_abs;
-            const double eps = std::atan2(sin_eps, cos_eps);
-            const double th3 = eps - psi3_;
-            const double th2 = dir - std::atan2(k_ * sin_eps, g.c2 + k_ * cos_eps);
-            // Rw = (Rz(θ1)·Ry(θ2+θ3))ᵀ · R = Rz(θ4)·Ry(θ5)·Rz(θ6)
-            const double c23 = std::cos(th2 + th3), s23 = std::sin(th2 + th3);
-            Eigen::Matrix3d R0cT;
-            R0cT << c1 * c23, s1 * c23, -s23,  //
-                -s1, c1, 0.0,                  //
-                c1 * s23, s1 * s23, c23;
-            const Eigen::Matrix3d Rw = R0cT * R;
-            const double s5 = std::sqrt(Rw(0, 2) * Rw(0, 2) + Rw(1, 2) * Rw(1, 2));  // components ≤ 1: no overflow
-            const double th5 = std::atan2(s5, Rw(2, 2));
+            const double sigma = elbow == 0 ? 1.0 : -1.0;
+            const double th2 = dir - sigma * gamma_abs;
+            const double th3 = sigma * eps_abs - psi3_;
+            const double c23 = cdp * cdelta - sigma * sdp * sdelta;
+            const double s23 = sdp * cdelta + sigma * cdp * sdelta;
+            const double w00 = c23 * A0 - s23 * R(2, 0), w02 = c23 * A2 - s23 * R(2, 2);
+            const double w10 = B0, w12 = B2;
+            const double w20 = s23 * A0 + c23 * R(2, 0), w22 = s23 * A2 + c23 * R(2, 2);
+            const double s5 = std::sqrt(w02 * w02 + w12 * w12);  // components ≤ 1: no overflow
+            const double th5 = detail::atan2_fast(s5, w22);
             const bool regular = s5 > tol::ik_wrist_sin;
-            const double th4 = regular ? std::atan2(Rw(1, 2), Rw(0, 2)) : theta4_hint;
+            const double th4 = regular ? detail::atan2_fast(w12, w02) : theta4_hint;
             // θ6 from (Rz(θ4)·Ry(θ5))ᵀ·Rw = Rz(θ6): consistent with θ4 even where θ4 is noisy.
-            const double c4 = regular ? Rw(0, 2) / s5 : std::cos(th4);
-            const double s4 = regular ? Rw(1, 2) / s5 : std::sin(th4);
-            const double cc5 = Rw(2, 2), ss5 = s5;
-            // first column of Ry(θ5)ᵀ·Rz(θ4)ᵀ·Rw
-            const double m0 = c4 * Rw(0, 0) + s4 * Rw(1, 0);
-            const double m1 = -s4 * Rw(0, 0) + c4 * Rw(1, 0);
-            const double m2 = Rw(2, 0);
-            const double r00 = cc5 * m0 - ss5 * m2;
-            const double r10 = m1;
-            const double th6 = std::atan2(r10, r00);
-            const ArmState arm{xp, eps, sin_eps};
+            const double c4 = regular ? w02 / s5 : std::cos(th4);
+            const double s4 = regular ? w12 / s5 : std::sin(th4);
+            const double m0 = c4 * w00 + s4 * w10;
+            const double m1 = -s4 * w00 + c4 * w10;
+            const double th6 = detail::atan2_fast(m1, w22 * m0 - s5 * w20);
+            // ε > 0: the forearm is turned "forward" (about +y of the arm plane) relative to the upper
+            // arm, which puts the elbow above the shoulder→wrist line when the wrist is in front,
+            // below it when the wrist is behind (the arm then reaches backward). As config_from().
+            const bool eps_nonneg = sigma > 0.0 || sin_eps_abs == 0.0;
+            const bool eps_nonpos = sigma < 0.0 || sin_eps_abs == 0.0;
+            const Elbow elbow_letter = (front ? eps_nonneg : eps_nonpos) ? Elbow::Up : Elbow::Down;
             for (int wrist = 0; wrist < 2; ++wrist) {
-                std::array<double, 6> th{th1, th2, th3, th4, th5, th6};
-                if (wrist == 1) {
-                    th[3] = th4 + std::numbers::pi;
-                    th[4] = -th5;
-                    th[5] = th6 + std::numbers::pi;
-                }
+                const std::array<double, 6> th = wrist == 0 ? std::array<double, 6>{th1, th2, th3, th4, th5, th6}
+                                                            : std::array<double, 6>{th1, th2, th3, th4 + pi, -th5, th6 + pi};
+                IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
                 Joints q = joints_from_model_rad(th);
-                for (int j = 0; j < 6; ++j) q[static_cast<std::size_t>(j)] = representative(q[static_cast<std::size_t>(j)], j);
-                IkSolution s;
+                const double j5 = detail::wrap_deg_bounded(q[4]);
+                for (std::size_t j = 0; j < 6; ++j) {
+                    q[j] = rep_centre_[j] + detail::wrap_deg_bounded(q[j] - rep_centre_[j]);
+                }
                 s.joints_deg = q;
-                s.config = config_from(q, arm);
+                s.config.wrist = ((j5 > 0.0) == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
+                s.config.elbow = elbow_letter;
+                s.config.arm = arm;
+                s.config.turns = {0, 0, 0};  // every turn joint was wrapped into (−180, 180] above
                 s.within_limits = within_limits(q);
-                out.push_back(s);
             }
         }
     }

@@ -13,7 +13,9 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/frames.hpp>
 
+#include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace cf = cellframe;
@@ -123,5 +125,35 @@ void BM_kdl_inverse_lma_one_solution(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_kdl_inverse_lma_one_solution);
+
+// The atan2 of the IK inner loop (detail::atan2_fast, ≤ 3 ulp) against glibc's correctly rounded
+// std::atan2, on the same 1024 seeded pairs in every octant.
+std::vector<std::pair<double, double>> random_pairs() {
+    std::mt19937_64 rng(20261212);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<std::pair<double, double>> v(1024);
+    for (auto& p : v) p = {u(rng), u(rng)};
+    return v;
+}
+
+void BM_atan2_std(benchmark::State& state) {
+    const auto v = random_pairs();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const auto& p = v[i++ & 1023];
+        benchmark::DoNotOptimize(std::atan2(p.first, p.second));
+    }
+}
+BENCHMARK(BM_atan2_std);
+
+void BM_atan2_cellframe_fast(benchmark::State& state) {
+    const auto v = random_pairs();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const auto& p = v[i++ & 1023];
+        benchmark::DoNotOptimize(cf::detail::atan2_fast(p.first, p.second));
+    }
+}
+BENCHMARK(BM_atan2_cellframe_fast);
 
 }  // namespace
