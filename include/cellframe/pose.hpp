@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "cellframe/detail/linalg.hpp"
 #include "cellframe/error.hpp"
 #include "cellframe/tolerances.hpp"
 
@@ -198,9 +198,9 @@ public:
     [[nodiscard]] static Pose project_from_matrix(const Eigen::Matrix4d& M) {
         detail::require_finite(M.reshaped(), "the 4x4 matrix");
         const Eigen::Matrix3d A = M.topLeftCorner<3, 3>();
-        Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        const Eigen::Vector3d s = svd.singularValues();
-        const double d = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+        const detail::Svd3 svd = detail::svd3(A);
+        const Eigen::Vector3d s = svd.singular_values;
+        const double d = (svd.U * svd.V.transpose()).determinant() < 0.0 ? -1.0 : 1.0;
         if (s.minCoeff() < 0.5 || s.maxCoeff() > 1.5 || d < 0.0) {
             std::ostringstream os;
             os << std::setprecision(6) << "the 3x3 block has singular values (" << s.transpose() << ") and determinant "
@@ -209,7 +209,7 @@ public:
                   "check the matrix for scale, mirroring or missing rows";
             throw Error(ErrorCode::NotRigid, os.str());
         }
-        const Eigen::Matrix3d R = svd.matrixU() * Eigen::Vector3d(1.0, 1.0, d).asDiagonal() * svd.matrixV().transpose();
+        const Eigen::Matrix3d R = svd.U * Eigen::Vector3d(1.0, 1.0, d).asDiagonal() * svd.V.transpose();
         return Pose(R, M.topRightCorner<3, 1>());
     }
 

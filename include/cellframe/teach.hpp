@@ -10,9 +10,7 @@
 /// what to re-teach. See docs/teaching.md.
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "cellframe/detail/linalg.hpp"
 #include "cellframe/error.hpp"
 #include "cellframe/pose.hpp"
 
@@ -460,9 +459,9 @@ inline void warn_perpendicular(std::vector<TeachWarning>& warnings, double angle
         M.noalias() += D.transpose() * D;
         g.noalias() -= D.transpose() * (T.translation() - t_mean);
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-    const Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0.0);  // ascending
-    const Eigen::Matrix3d V = eig.eigenvectors();
+    const detail::SymmetricEigen3 eig = detail::symmetric_eigen3(M);
+    const Eigen::Vector3d lambda = eig.values.cwiseMax(0.0);  // ascending
+    const Eigen::Matrix3d V = eig.vectors;
     auto spread_deg = [nd](double l) { return rad_to_deg(2.0 * std::asin(std::sqrt(std::clamp(l / nd, 0.0, 1.0)))); };
     const double weakest = spread_deg(lambda(0));
     Eigen::Vector3d axis = V.col(0);
@@ -528,8 +527,7 @@ inline void warn_perpendicular(std::vector<TeachWarning>& warnings, double angle
             // determinant above the limit settles it without an eigen-decomposition.
             constexpr double essential_limit = 1e-6;
             if (I_minus_H.determinant() < essential_limit) {
-                const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(I_minus_H, Eigen::EigenvaluesOnly);
-                if (e.eigenvalues()(0) < essential_limit) continue;
+                if (detail::symmetric_eigenvalues3(I_minus_H)(0) < essential_limit) continue;
             }
             const Eigen::Matrix3d W = I_minus_H.inverse();
             const Eigen::Vector3d deleted = W * tr.base_r_mm;
@@ -795,8 +793,7 @@ inline ToolFit teach_tool_with_orientation(std::span<const Pose> touches, const 
 
     // Degeneracy, measured: rms extent along the principal axes (singular values of the centred set / √n).
     auto spread = [nd](const Eigen::Matrix3d& S) {
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(S, Eigen::EigenvaluesOnly);
-        const Eigen::Vector3d l = e.eigenvalues().cwiseMax(0.0);
+        const Eigen::Vector3d l = detail::symmetric_eigenvalues3(S).cwiseMax(0.0);
         return Eigen::Vector3d(std::sqrt(l(2) / nd), std::sqrt(l(1) / nd), std::sqrt(l(0) / nd));
     };
     const Eigen::Vector3d sx = spread(Sxx);
@@ -819,9 +816,9 @@ inline ToolFit teach_tool_with_orientation(std::span<const Pose> touches, const 
     // Eq. (39)–(40), (43): R = U·S·Vᵀ with S = diag(1, 1, det(U)·det(V)). Using det(U)·det(V)
     // (not det Σxy) also covers the rank-2 case of coplanar points (three points always are);
     // the sign flip makes R a proper rotation: never a reflection.
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Sxy, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const double d = svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0 ? -1.0 : 1.0;
-    const Eigen::Matrix3d R = svd.matrixU() * Eigen::Vector3d(1.0, 1.0, d).asDiagonal() * svd.matrixV().transpose();
+    const detail::Svd3 svd = detail::svd3(Sxy);
+    const double d = svd.U.determinant() * svd.V.determinant() < 0.0 ? -1.0 : 1.0;
+    const Eigen::Matrix3d R = svd.U * Eigen::Vector3d(1.0, 1.0, d).asDiagonal() * svd.V.transpose();
     // Eq. (41) with scale c = 1: t = μy − R·μx.
     const Eigen::Vector3d t = mu_y - R * mu_x;
 

@@ -11,7 +11,6 @@
 /// the reference part, shifted to O · P (Eq. 21, the Offset instruction), lands on the found part.
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cellframe/detail/linalg.hpp"
 #include "cellframe/error.hpp"
 #include "cellframe/frames.hpp"
 #include "cellframe/offset.hpp"
@@ -361,9 +361,9 @@ inline double check_grid_spread(std::span<const Eigen::Vector2d> pts, std::strin
         mean_distance += (p - c).norm();
     }
     mean_distance /= n;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e(S / n, Eigen::EigenvaluesOnly);
-    const double major = std::sqrt(std::max(e.eigenvalues()(1), 0.0));
-    const double minor = std::sqrt(std::max(e.eigenvalues()(0), 0.0));
+    const Eigen::Vector2d eigenvalues = detail::symmetric_eigenvalues2(S / n);
+    const double major = std::sqrt(std::max(eigenvalues(1), 0.0));
+    const double minor = std::sqrt(std::max(eigenvalues(0), 0.0));
     if (!(major > 0.0)) {
         fail(ErrorCode::CoincidentPoints, "all ", pts.size(), " ", name,
              " positions coincide: a grid calibration needs dots spread over the view");
@@ -432,8 +432,8 @@ inline double check_grid_spread(std::span<const Eigen::Vector2d> pts, std::strin
         A.block<1, 3>(r + 1, 0) = s.z() * p.transpose();
         A.block<1, 3>(r + 1, 6) = -s.x() * p.transpose();
     }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-    const Eigen::VectorXd sv = svd.singularValues();
+    const detail::SvdRight svd = detail::svd_right(A);
+    const Eigen::VectorXd& sv = svd.singular_values;
     if (sv(7) < tol::homography_degeneracy * sv(0)) {
         detail::fail(ErrorCode::CollinearPoints, "the ", n,
                      " grid dots do not determine one homography (second smallest singular value of the "
@@ -442,11 +442,11 @@ inline double check_grid_spread(std::span<const Eigen::Vector2d> pts, std::strin
                      "): typically three of four dots lie on a line; use at least four dots no three of which are "
                      "collinear, ideally the whole grid");
     }
-    const Eigen::VectorXd h = svd.matrixV().col(8);
+    const Eigen::VectorXd h = svd.V.col(8);
     Eigen::Matrix3d Hn;
     Hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
-    const Eigen::JacobiSVD<Eigen::Matrix3d> hsvd(Hn);
-    if (hsvd.singularValues()(2) < tol::homography_degeneracy * hsvd.singularValues()(0)) {
+    const Eigen::Vector3d hsv = detail::singular_values3(Hn);
+    if (hsv(2) < tol::homography_degeneracy * hsv(0)) {
         detail::fail(ErrorCode::InvalidArgument,
                      "the fitted pixel-to-sheet mapping collapses the plane onto a line: the pixel and sheet "
                      "positions do not describe the same dots (three dots on a line in one list but not in the "

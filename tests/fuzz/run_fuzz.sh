@@ -33,7 +33,7 @@ echo "run_fuzz.sh: building $work/fuzz_ls with $cxx"
 "$cxx" -std=c++20 -g -O1 -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" $eigen_flags \
-  "$here/fuzz_ls.cpp" "$root/src/fanuc/ls.cpp" -o "$work/fuzz_ls"
+  "$here/fuzz_ls.cpp" "$root/src/fanuc/ls.cpp" "$root/src/linalg.cpp" -o "$work/fuzz_ls"
 
 echo "run_fuzz.sh: fuzzing for ${seconds}s, corpus $work/corpus"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
