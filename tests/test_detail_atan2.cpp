@@ -95,8 +95,14 @@ TEST(Atan2Fast, ZerosInfinitiesAndExtremeMagnitudesAreExactlyStdAtan2) {
         }
     }
     EXPECT_GT(exact_cases, 100);
-    EXPECT_TRUE(std::isnan(atan2_fast(std::nan(""), 1.0)));
-    EXPECT_TRUE(std::isnan(atan2_fast(1.0, std::nan(""))));
+    // NaN in either argument, with the other of any size (a NaN must never reach the table index:
+    // the sanitizer build turns that into a failure)
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (double v : values) {
+        EXPECT_TRUE(std::isnan(atan2_fast(nan, v))) << "atan2(NaN, " << v << ")";
+        EXPECT_TRUE(std::isnan(atan2_fast(v, nan))) << "atan2(" << v << ", NaN)";
+    }
+    EXPECT_TRUE(std::isnan(atan2_fast(nan, nan)));
 }
 
 TEST(Atan2Fast, AxisAndDiagonalDirectionsGiveTheRoundedMultiplesOfQuarterPi) {

@@ -36,36 +36,9 @@
 #include "cellframe/point.hpp"
 #include "cellframe/pose.hpp"
 #include "cellframe/teach.hpp"
+#include "cellframe/tolerances.hpp"
 
 namespace cellframe {
-
-namespace tol {
-
-/// Identifiability (QR with column pivoting on the Jacobian with unit columns): a parameter is
-/// not identifiable when the part of its column outside the span of the columns chosen before it
-/// is below this fraction of the column. Its estimate would then carry the measurement noise
-/// amplified by at least 1/1e-6: 0.01 mm of noise moves it by ~10 mm (or ~10 mm/L rad), which is
-/// drift, not information. Parameters that are structurally dependent leave ~1e-13 (rounding);
-/// parameters excited by a reasonable pose set leave 1e-3 or more, so the limit has three
-/// decades of margin on both sides.
-inline constexpr double calibration_identifiability = 1e-6;
-
-/// Levenberg–Marquardt stops when a step changes the predicted measurements by less than this,
-/// rms over the measurements (mm). It is 1e5 times below the 1e-6 mm promise for noise-free
-/// data and far below any measurement noise; a zero-residual problem converges quadratically
-/// through it in one or two further steps.
-inline constexpr double calibration_step_mm = 1e-11;
-
-/// Compensation (Newton on the identified model) iterates until the flange misses its target by
-/// less than this (mm) — three decades inside the promised 1e-6 mm; quadratic convergence makes
-/// the last step cost nothing.
-inline constexpr double compensation_mm = 1e-9;
-
-/// ... and until the orientation misses by less than this (rad): 1e-9 rad moves a point 1 m
-/// from the flange by 1e-6 mm.
-inline constexpr double compensation_rad = 1e-9;
-
-}  // namespace tol
 
 // ---------------------------------------------------------------------------------------------
 // Measurements

@@ -31,35 +31,6 @@
 
 namespace cellframe {
 
-namespace tol {
-
-/// Inverse kinematics accepts an elbow cosine up to 1 + 1e-12 (clamped to 1): a target produced
-/// by forward kinematics at the stretched or folded elbow carries ~1e-16 of rounding, and 1e-12
-/// corresponds to a target at most ~2e-10 mm beyond the reach sphere of the arms here — far
-/// inside the 1e-9 mm promise. Anything further out is unreachable.
-inline constexpr double ik_elbow_cos_slack = 1e-12;
-
-/// Below this |sin θ5| the wrist is treated as exactly singular in inverse kinematics: θ4 is
-/// taken from the hint (0 or the seed) and θ6 absorbs the rest, so the pose is still reproduced
-/// exactly. Above it θ4 comes from atan2 of two components of size sin θ5, which keeps relative
-/// accuracy to ~1e-16/1e-12 = 1e-4 of θ4's noise and θ6 is recomputed from θ4 so that the product
-/// (the pose) stays exact to rounding.
-inline constexpr double ik_wrist_sin = 1e-12;
-
-/// Joint values within this many degrees beyond a limit still count as within it, so that values
-/// typed at the limit (or recovered from it through IK, ~1e-12° of rounding) are accepted.
-inline constexpr double joint_limit_deg = 1e-9;
-
-/// Default "too near a singularity" thresholds for motion checks (a caller may pass others):
-/// wrist within 1° of J5 = 0 (joint rates of J4/J6 grow like 1/sin J5, ×57 of the TCP angular
-/// rate at 1°); wrist centre within 10 mm of the J1 axis (J1 rate ×100 of the TCP speed in
-/// mm/s per rad); elbow within 1° of stretched/folded.
-inline constexpr double wrist_singularity_deg = 1.0;
-inline constexpr double shoulder_singularity_mm = 10.0;
-inline constexpr double elbow_singularity_deg = 1.0;
-
-}  // namespace tol
-
 /// Six joint values, degrees, as the controller shows them (J1..J6).
 using Joints = std::array<double, 6>;
 
@@ -175,14 +146,14 @@ namespace detail {
     return r;
 }
 
-/// wrap_deg for the inverse-kinematics inner loop: into (−180, 180], multiplying by 1/360 instead
-/// of dividing; the two corrections catch the rounding at the window's edges. Exact for any finite
-/// value (a − 360·k is computed as in wrap_deg_fast).
-[[nodiscard]] inline double wrap_deg_bounded(double a) noexcept {
-    double r = a - 360.0 * std::floor(a * (1.0 / 360.0) + 0.5);
-    if (r <= -180.0) r += 360.0;
-    if (r > 180.0) r -= 360.0;
-    return r;
+/// wrap_deg for |a| < 900 (into (−180, 180]) by at most two corrections on each side, without
+/// floor, division or branches: the inner loop of inverse kinematics, whose values are bounded.
+[[nodiscard]] inline double wrap_deg_small(double a) noexcept {
+    a -= a > 180.0 ? 360.0 : 0.0;
+    a -= a > 180.0 ? 360.0 : 0.0;
+    a += a <= -180.0 ? 360.0 : 0.0;
+    a += a <= -180.0 ? 360.0 : 0.0;
+    return a;
 }
 
 /// Turn number of an angle: q = q0 + 360·turn with q0 ∈ (−180, 180]. Saturates at ±1e6 turns so
@@ -324,7 +295,12 @@ private:
     double k_ = 0.0;     // |forearm vector| = hypot(a2, c3)
     double psi3_ = 0.0;  // atan2(a2, c3)
     double cos_psi3_ = 1.0, sin_psi3_ = 0.0;  // c3 / k, a2 / k
-    std::array<double, 6> rep_centre_{};  // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre
+    std::array<double, 6> rep_centre_{};
+    // IK's joint values: J_j − rep_centre_j ≡ ik_scale_j·θ_j + ik_shift_j (mod 360°), with J3 also
+    // − ik_scale_1·θ2 when coupled; ik_shift_ wrapped into (−180, 180]. J5 itself ≡ ik_scale_4·θ5 +
+    // ik_j5_shift_ (for the flip letter).
+    std::array<double, 6> ik_scale_{}, ik_shift_{};
+    double ik_j5_shift_ = 0.0;  // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre
     std::array<double, 6> offset_rad_{};
 };
 
@@ -381,6 +357,17 @@ inline Robot::Robot(RobotModel model) : model_(std::move(model)) {
         const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
         rep_centre_[j] = turn ? 0.0 : 0.5 * (model_.limits.min_deg[j] + model_.limits.max_deg[j]);
     }
+    // u_j = sign_j·(θ_j − offset_j) in degrees = ik_scale_j·θ_j + b_j; J = u except J3 = u3 − J2.
+    std::array<double, 6> b{};
+    for (std::size_t j = 0; j < 6; ++j) {
+        ik_scale_[j] = model_.mapping.sign[j] * (180.0 / std::numbers::pi);
+        b[j] = -model_.mapping.sign[j] * model_.mapping.offset_deg[j];
+    }
+    for (std::size_t j = 0; j < 6; ++j) {
+        const double coupled = (j == 2 && model_.mapping.j2_j3_coupled) ? b[1] : 0.0;
+        ik_shift_[j] = detail::wrap_deg_fast(b[j] - coupled - rep_centre_[j]);
+    }
+    ik_j5_shift_ = detail::wrap_deg_fast(b[4]);
 }
 
 inline std::array<double, 6> Robot::model_angles_rad(const Joints& q) const noexcept {
@@ -506,6 +493,8 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
     const double n = std::sqrt(n2);
     const double v = C.z() - g.c1;
     const double two_c2k = 2.0 * g.c2 * k_;
+    // θ4 at a wrist singularity, in [−π, π] (std::remainder only when needed: it is slow)
+    const double hint = std::abs(theta4_hint) <= pi ? theta4_hint : detail::wrap_pi(theta4_hint);
     double th1_front = 0.0;
     for (int shoulder = 0; shoulder < 2; ++shoulder) {
         const double xp = shoulder == 0 ? n : -n;
@@ -513,8 +502,9 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
         // itself (ρ = 0, so b = 0) θ1 is free: 0 for the front branch, π for the back.
         double c1 = 0.0, s1 = 0.0, th1 = 0.0;
         if (rho2 > 0.0) {
-            c1 = (C.x() * xp + C.y() * g.b) / rho2;
-            s1 = (C.y() * xp - C.x() * g.b) / rho2;
+            const double inv_rho2 = 1.0 / rho2;
+            c1 = (C.x() * xp + C.y() * g.b) * inv_rho2;
+            s1 = (C.y() * xp - C.x() * g.b) * inv_rho2;
             th1 = (shoulder == 1 && g.b == 0.0) ? th1_front + pi : detail::atan2_fast(s1, c1);
         } else {
             c1 = shoulder == 0 ? 1.0 : -1.0;
@@ -534,8 +524,9 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
         const double dir = detail::atan2_fast(u, v);
         const double dist = std::sqrt(u * u + v * v), glen = std::sqrt(gx * gx + gy * gy);
         // cos/sin of (dir − ψ3) and of δ = |ε| − |γ|; θ2 + θ3 = (dir − ψ3) ± δ for the two elbows.
-        const double cdir = dist > 0.0 ? v / dist : std::cos(dir), sdir = dist > 0.0 ? u / dist : std::sin(dir);
-        const double cg = glen > 0.0 ? gx / glen : 1.0, sg = glen > 0.0 ? gy / glen : 0.0;
+        const double inv_dist = dist > 0.0 ? 1.0 / dist : 0.0, inv_glen = glen > 0.0 ? 1.0 / glen : 0.0;
+        const double cdir = dist > 0.0 ? v * inv_dist : std::cos(dir), sdir = dist > 0.0 ? u * inv_dist : std::sin(dir);
+        const double cg = glen > 0.0 ? gx * inv_glen : 1.0, sg = glen > 0.0 ? gy * inv_glen : 0.0;
         const double cdp = cdir * cos_psi3_ + sdir * sin_psi3_, sdp = sdir * cos_psi3_ - cdir * sin_psi3_;
         const double cdelta = cos_eps * cg + sin_eps_abs * sg, sdelta = sin_eps_abs * cg - cos_eps * sg;
         // Rows of (Rz(θ1)·Ry(θ2+θ3))ᵀ·R = Rz(θ4)·Ry(θ5)·Rz(θ6) (columns 0 and 2 are all that is
@@ -556,10 +547,11 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
             const double s5 = std::sqrt(w02 * w02 + w12 * w12);  // components ≤ 1: no overflow
             const double th5 = detail::atan2_fast(s5, w22);
             const bool regular = s5 > tol::ik_wrist_sin;
-            const double th4 = regular ? detail::atan2_fast(w12, w02) : theta4_hint;
+            const double th4 = regular ? detail::atan2_fast(w12, w02) : hint;
             // θ6 from (Rz(θ4)·Ry(θ5))ᵀ·Rw = Rz(θ6): consistent with θ4 even where θ4 is noisy.
-            const double c4 = regular ? w02 / s5 : std::cos(th4);
-            const double s4 = regular ? w12 / s5 : std::sin(th4);
+            const double inv_s5 = regular ? 1.0 / s5 : 0.0;
+            const double c4 = regular ? w02 * inv_s5 : std::cos(th4);
+            const double s4 = regular ? w12 * inv_s5 : std::sin(th4);
             const double m0 = c4 * w00 + s4 * w10;
             const double m1 = -s4 * w00 + c4 * w10;
             const double th6 = detail::atan2_fast(m1, w22 * m0 - s5 * w20);
@@ -573,11 +565,15 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
                 const std::array<double, 6> th = wrist == 0 ? std::array<double, 6>{th1, th2, th3, th4, th5, th6}
                                                             : std::array<double, 6>{th1, th2, th3, th4 + pi, -th5, th6 + pi};
                 IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
-                Joints q = joints_from_model_rad(th);
-                const double j5 = detail::wrap_deg_bounded(q[4]);
-                for (std::size_t j = 0; j < 6; ++j) {
-                    q[j] = rep_centre_[j] + detail::wrap_deg_bounded(q[j] - rep_centre_[j]);
-                }
+                // Joint values wrapped into their windows without floor or division: every θ here
+                // lies in [−2π, 2π] (atan2 results, sums of two of them, or one plus π; the hint is
+                // wrapped above), so with the shifts pre-wrapped into (−180, 180] the offset from
+                // the window centre is within (−900, 900] and wrap_deg_small applies.
+                Joints q{};
+                for (std::size_t j = 0; j < 6; ++j) q[j] = ik_scale_[j] * th[j] + ik_shift_[j];
+                if (model_.mapping.j2_j3_coupled) q[2] -= ik_scale_[1] * th[1];
+                for (std::size_t j = 0; j < 6; ++j) q[j] = rep_centre_[j] + detail::wrap_deg_small(q[j]);
+                const double j5 = detail::wrap_deg_small(ik_scale_[4] * th[4] + ik_j5_shift_);
                 s.joints_deg = q;
                 s.config.wrist = ((j5 > 0.0) == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
                 s.config.elbow = elbow_letter;

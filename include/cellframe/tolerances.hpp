@@ -71,4 +71,57 @@ inline constexpr double homography_horizon = 1e-3;
 /// stays planar to ~1e-7 of its size; 1e-6 accepts that and refuses a face that is really bent.
 inline constexpr double face_planarity = 1e-6;
 
+// ---- Kinematics (kinematics.hpp, motion.hpp) ---------------------------------------------------
+
+/// Inverse kinematics accepts an elbow cosine up to 1 + 1e-12 (clamped to 1): a target produced
+/// by forward kinematics at the stretched or folded elbow carries ~1e-16 of rounding, and 1e-12
+/// corresponds to a target at most ~2e-10 mm beyond the reach sphere of the arms here — far
+/// inside the 1e-9 mm promise. Anything further out is unreachable.
+inline constexpr double ik_elbow_cos_slack = 1e-12;
+
+/// Below this |sin θ5| the wrist is treated as exactly singular in inverse kinematics: θ4 is
+/// taken from the hint (0 or the seed) and θ6 absorbs the rest, so the pose is still reproduced
+/// exactly. Above it θ4 comes from atan2 of two components of size sin θ5, which keeps relative
+/// accuracy to ~1e-16/1e-12 = 1e-4 of θ4's noise and θ6 is recomputed from θ4 so that the product
+/// (the pose) stays exact to rounding.
+inline constexpr double ik_wrist_sin = 1e-12;
+
+/// Joint values within this many degrees beyond a limit still count as within it, so that values
+/// typed at the limit (or recovered from it through IK, ~1e-12° of rounding) are accepted.
+inline constexpr double joint_limit_deg = 1e-9;
+
+/// Default "too near a singularity" thresholds for motion checks (a caller may pass others):
+/// wrist within 1° of J5 = 0 (joint rates of J4/J6 grow like 1/sin J5, ×57 of the TCP angular
+/// rate at 1°); wrist centre within 10 mm of the J1 axis (J1 rate ×100 of the TCP speed in
+/// mm/s per rad); elbow within 1° of stretched/folded.
+inline constexpr double wrist_singularity_deg = 1.0;
+inline constexpr double shoulder_singularity_mm = 10.0;
+inline constexpr double elbow_singularity_deg = 1.0;
+
+// ---- Calibration (calibration.hpp) -------------------------------------------------------------
+
+/// Identifiability (QR with column pivoting on the Jacobian with unit columns): a parameter is
+/// not identifiable when the part of its column outside the span of the columns chosen before it
+/// is below this fraction of the column. Its estimate would then carry the measurement noise
+/// amplified by at least 1/1e-6: 0.01 mm of noise moves it by ~10 mm (or ~10 mm/L rad), which is
+/// drift, not information. Parameters that are structurally dependent leave ~1e-13 (rounding);
+/// parameters excited by a reasonable pose set leave 1e-3 or more, so the limit has three
+/// decades of margin on both sides.
+inline constexpr double calibration_identifiability = 1e-6;
+
+/// Levenberg–Marquardt stops when a step changes the predicted measurements by less than this,
+/// rms over the measurements (mm). It is 1e5 times below the 1e-6 mm promise for noise-free
+/// data and far below any measurement noise; a zero-residual problem converges quadratically
+/// through it in one or two further steps.
+inline constexpr double calibration_step_mm = 1e-11;
+
+/// Compensation (Newton on the identified model) iterates until the flange misses its target by
+/// less than this (mm) — three decades inside the promised 1e-6 mm; quadratic convergence makes
+/// the last step cost nothing.
+inline constexpr double compensation_mm = 1e-9;
+
+/// ... and until the orientation misses by less than this (rad): 1e-9 rad moves a point 1 m
+/// from the flange by 1e-6 mm.
+inline constexpr double compensation_rad = 1e-9;
+
 }  // namespace cellframe::tol

@@ -17,8 +17,15 @@ function(run)
   message(STATUS "${out}")
 endfunction()
 
+# The parent build's compiler launcher (ccache), if any, so that a rebuild of unchanged sources is quick.
+set(launcher_arg)
+if(DEFINED LAUNCHER AND NOT LAUNCHER STREQUAL "")
+  set(launcher_arg -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+
 if(MODE STREQUAL "add_subdirectory")
-  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -DCELLFRAME_SOURCE_DIR=${SOURCE_DIR})
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -DCELLFRAME_SOURCE_DIR=${SOURCE_DIR}
+      ${launcher_arg})
 else()
   run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
   foreach(f include/cellframe/cellframe.hpp lib/cmake/cellframe/cellframeConfig.cmake
@@ -30,7 +37,8 @@ else()
 endif()
 
 if(MODE STREQUAL "find_package")
-  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix})
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+      ${launcher_arg})
 endif()
 
 if(MODE STREQUAL "pkg-config")

@@ -30,9 +30,10 @@ inline constexpr std::array<double, 17> atan_of_sixteenths{
     const bool swap = ay > ax;
     const double num = swap ? ax : ay;
     const double den = swap ? ay : ax;
-    // den == 0 (both zero), NaN, infinities and magnitudes where t or 1 + t·c could leave the
-    // normal range: the library function.
-    if (!(den > 1e-300 && den < 1e300)) return std::atan2(y, x);
+    // den == 0 (both zero), NaN in either argument (num <= den is false then), infinities and
+    // magnitudes where t or 1 + t·c could leave the normal range: the library function. (A NaN
+    // reaching the table index would be undefined behaviour.)
+    if (!(den > 1e-300 && den < 1e300 && num <= den)) return std::atan2(y, x);
     const double t = num / den;                     // [0, 1]
     const int k = static_cast<int>(t * 16.0 + 0.5);  // 0..16
     const double c = k * (1.0 / 16.0);               // exact
