@@ -1,4 +1,4 @@
-// detail::atan2_fast (the inverse-kinematics atan2) against glibc's correctly rounded std::atan2:
+// detail::atan2_fast (the inverse-kinematics atan2) against glibc's std::atan2 (< 1 ulp):
 // within 3 ulp over millions of seeded inputs spanning every octant and many magnitudes, exact on
 // every special case, and the octant boundaries where the table index or the reduction changes.
 
@@ -19,15 +19,12 @@ namespace {
 
 using cellframe::detail::atan2_fast;
 
-// Distance in units in the last place between two finite doubles of the same sign (or zero).
+// Distance in units in the last place between two doubles. Different signs (including +0 against
+// −0) count as infinitely far: atan2 has the sign of y, so a sign difference is always a bug.
 std::int64_t ulp_distance(double a, double b) {
-    if (a == b) return 0;
-    auto key = [](double v) {
-        const auto i = std::bit_cast<std::int64_t>(v);
-        return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;  // monotonic over all doubles
-    };
-    const std::int64_t d = key(a) - key(b);
-    return d < 0 ? -d : d;
+    if (std::signbit(a) != std::signbit(b)) return std::numeric_limits<std::int64_t>::max();
+    const auto ia = std::bit_cast<std::uint64_t>(a), ib = std::bit_cast<std::uint64_t>(b);
+    return static_cast<std::int64_t>(ia > ib ? ia - ib : ib - ia);  // same sign: bits are monotonic
 }
 
 constexpr std::int64_t max_ulp = 3;
@@ -108,6 +105,8 @@ TEST(Atan2Fast, ZerosInfinitiesAndExtremeMagnitudesAreExactlyStdAtan2) {
 TEST(Atan2Fast, AxisAndDiagonalDirectionsGiveTheRoundedMultiplesOfQuarterPi) {
     constexpr double pi = std::numbers::pi;
     EXPECT_EQ(atan2_fast(0.0, 2.0), 0.0);
+    EXPECT_FALSE(std::signbit(atan2_fast(0.0, 2.0)));
+    EXPECT_TRUE(std::signbit(atan2_fast(-0.0, 2.0)));  // −0 on the fast path, as std::atan2
     EXPECT_EQ(atan2_fast(2.0, 0.0), pi / 2);
     EXPECT_EQ(atan2_fast(0.0, -2.0), pi);
     EXPECT_EQ(atan2_fast(-0.0, -2.0), -pi);

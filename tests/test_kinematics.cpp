@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <random>
+#include <vector>
 
 #include "cellframe_test.hpp"
 
@@ -525,6 +526,88 @@ TEST(Kinematics, ConfigConventionIsConfigurable) {
     const cf::Config c = r.config_of({0, 0, 0, 200, -30, 0});
     EXPECT_EQ(c.wrist, cf::Wrist::Flip);
     EXPECT_EQ(c.turns, (std::array<int, 3>{1, 0, 0}));
+}
+
+// ---- unusual models: every mapping the constructor accepts -----------------------------------------
+
+// IK's joint windows are computed from pre-wrapped shifts; models unlike the FANUC presets (same-sign
+// J2/J3 coupling, uncoupled, offsets of several turns, an off-centre J5 range, a lateral offset b)
+// must give the same solutions, windows and CONFIG as the definitions (FK, config_of). (Offsets or
+// joint values of 1e6° and more are accepted too, but FK itself then loses the 1e-9 mm: the angle
+// in radians carries ~1e-11 rad of rounding.)
+TEST(Kinematics, UnusualMappingsRoundTripWithTheirWindowsAndConfig) {
+    cf::RobotModel base = cf::robots::fanuc_lrmate_200id().model();
+    std::vector<cf::RobotModel> models;
+    {
+        cf::RobotModel m = base;  // same-sign coupling, large offsets, off-centre J5 and J3 windows
+        m.name = "same-sign coupled";
+        m.mapping.sign = {1, 1, 1, -1, 1, 1};
+        m.mapping.offset_deg = {725.5, -1097.0, 3600.25, 170.0, -33.0, 7211.0};  // several turns
+        m.limits.min_deg = {-170, -100, -50, -190, -100, -360};
+        m.limits.max_deg = {170, 145, 310, 190, 140, 360};
+        models.push_back(m);
+    }
+    {
+        cf::RobotModel m = base;  // uncoupled, lateral offset b, mirrored signs
+        m.name = "uncoupled with b";
+        m.geometry.b = 40.0;
+        m.mapping.j2_j3_coupled = false;
+        m.mapping.sign = {-1, -1, 1, 1, -1, -1};
+        m.mapping.offset_deg = {-90, 12, -170, 0, 90, -45};
+        m.limits.min_deg = {-1e4, -90, -200, -180, -10, -180};
+        m.limits.max_deg = {1e4, 200, 100, 180, 230, 180};
+        m.config_convention.turn_joints = {3, 4, 5};
+        models.push_back(m);
+    }
+    for (const cf::RobotModel& m : models) {
+        const cf::Robot robot(m);
+        std::mt19937_64 rng(cf::testing::default_seed + 7);
+        int found = 0, checked = 0;
+        for (int i = 0; i < 20000; ++i) {
+            Joints q = random_joints(robot, rng);
+            const cf::Pose T = robot.forward(q);
+            const cf::IkSolutions sols = robot.inverse(T);
+            ASSERT_FALSE(sols.empty()) << m.name << " case " << i;
+            bool original = false;
+            for (const auto& s : sols) {
+                ASSERT_POSE_NEAR(robot.forward(s.joints_deg), T, 1e-9, 1e-9) << m.name << " case " << i;
+                const auto d = robot.singularity_distances(s.joints_deg);
+                if (d.shoulder_mm > 1e-6 && d.elbow_deg > 1e-6) {
+                    ASSERT_EQ(s.config, robot.config_of(s.joints_deg)) << m.name << " case " << i;
+                }
+                for (std::size_t j = 0; j < 6; ++j) {
+                    const auto& turns = m.config_convention.turn_joints;
+                    const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
+                    const double centre = turn ? 0.0 : 0.5 * (m.limits.min_deg[j] + m.limits.max_deg[j]);
+                    ASSERT_GT(s.joints_deg[j], centre - 180.0 - 1e-9) << m.name << " case " << i << " J" << j + 1;
+                    ASSERT_LE(s.joints_deg[j], centre + 180.0 + 1e-9) << m.name << " case " << i << " J" << j + 1;
+                }
+                ASSERT_EQ(s.within_limits, robot.within_limits(s.joints_deg));
+                original = original || max_joint_diff_mod360(s.joints_deg, q) < 1e-6;
+            }
+            if (robot.singularity_distances(q).wrist_deg > 1e-3) {
+                ++checked;
+                found += original ? 1 : 0;
+            }
+        }
+        EXPECT_EQ(found, checked) << m.name;
+        EXPECT_GT(checked, 19000) << m.name;
+    }
+}
+
+TEST(Singularity, WristCentreWithinRoundingOfTheJ1AxisGivesFiniteExactSolutions) {
+    // ρ² of the wrist centre subnormal or zero: 1/ρ² would overflow; the solver must fall back and
+    // still reproduce the pose (and never return NaN).
+    const cf::Robot robot = cf::robots::fanuc_lrmate_200id();
+    for (double x : {1e-160, -3e-170, 1e-300, 0.0, -0.0}) {
+        const cf::Pose T = cf::Pose::from_xyzwpr({x, 0.0, 530.0, 0.0, 0.0, 0.0});  // tool straight up
+        const cf::IkSolutions sols = robot.inverse(T);
+        ASSERT_FALSE(sols.empty()) << "x = " << x;
+        for (const auto& s : sols) {
+            for (double v : s.joints_deg) ASSERT_TRUE(std::isfinite(v)) << "x = " << x;
+            EXPECT_POSE_NEAR(robot.forward(s.joints_deg), T, 1e-9, 1e-9) << "x = " << x;
+        }
+    }
 }
 
 // ---- representation ------------------------------------------------------------------------------

@@ -146,11 +146,14 @@ namespace detail {
     return r;
 }
 
-/// wrap_deg for |a| < 900 (into (−180, 180]) by at most two corrections on each side, without
-/// floor, division or branches: the inner loop of inverse kinematics, whose values are bounded.
+/// wrap_deg for |a| < 1260 (into (−180, 180]) by at most three corrections on each side,
+/// without floor, division or branches: the inner loop of inverse kinematics, whose values are
+/// bounded (|a| ≤ 900 there, see Robot::inverse_impl).
 [[nodiscard]] inline double wrap_deg_small(double a) noexcept {
     a -= a > 180.0 ? 360.0 : 0.0;
     a -= a > 180.0 ? 360.0 : 0.0;
+    a -= a > 180.0 ? 360.0 : 0.0;
+    a += a <= -180.0 ? 360.0 : 0.0;
     a += a <= -180.0 ? 360.0 : 0.0;
     a += a <= -180.0 ? 360.0 : 0.0;
     return a;
@@ -295,12 +298,12 @@ private:
     double k_ = 0.0;     // |forearm vector| = hypot(a2, c3)
     double psi3_ = 0.0;  // atan2(a2, c3)
     double cos_psi3_ = 1.0, sin_psi3_ = 0.0;  // c3 / k, a2 / k
+    // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre.
     std::array<double, 6> rep_centre_{};
     // IK's joint values: J_j − rep_centre_j ≡ ik_scale_j·θ_j + ik_shift_j (mod 360°), with J3 also
-    // − ik_scale_1·θ2 when coupled; ik_shift_ wrapped into (−180, 180]. J5 itself ≡ ik_scale_4·θ5 +
-    // ik_j5_shift_ (for the flip letter).
+    // − ik_scale_1·θ2 when coupled; ik_shift_ wrapped exactly into (−180, 180].
     std::array<double, 6> ik_scale_{}, ik_shift_{};
-    double ik_j5_shift_ = 0.0;  // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre
+    bool j5_centred_ = true;  // rep_centre_[4] == 0: IK's J5 is already in (−180, 180]
     std::array<double, 6> offset_rad_{};
 };
 
@@ -355,7 +358,7 @@ inline Robot::Robot(RobotModel model) : model_(std::move(model)) {
     for (std::size_t j = 0; j < 6; ++j) {
         const auto& turns = model_.config_convention.turn_joints;
         const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
-        rep_centre_[j] = turn ? 0.0 : 0.5 * (model_.limits.min_deg[j] + model_.limits.max_deg[j]);
+        rep_centre_[j] = turn ? 0.0 : 0.5 * model_.limits.min_deg[j] + 0.5 * model_.limits.max_deg[j];
     }
     // u_j = sign_j·(θ_j − offset_j) in degrees = ik_scale_j·θ_j + b_j; J = u except J3 = u3 − J2.
     std::array<double, 6> b{};
@@ -363,11 +366,13 @@ inline Robot::Robot(RobotModel model) : model_(std::move(model)) {
         ik_scale_[j] = model_.mapping.sign[j] * (180.0 / std::numbers::pi);
         b[j] = -model_.mapping.sign[j] * model_.mapping.offset_deg[j];
     }
+    // Each term wrapped exactly (std::remainder) before they are combined, so that any finite offset
+    // or limit gives a shift in (−180, 180] without overflow or loss.
     for (std::size_t j = 0; j < 6; ++j) {
-        const double coupled = (j == 2 && model_.mapping.j2_j3_coupled) ? b[1] : 0.0;
-        ik_shift_[j] = detail::wrap_deg_fast(b[j] - coupled - rep_centre_[j]);
+        const double coupled = (j == 2 && model_.mapping.j2_j3_coupled) ? wrap_deg(b[1]) : 0.0;
+        ik_shift_[j] = wrap_deg(wrap_deg(b[j]) - coupled - wrap_deg(rep_centre_[j]));
     }
-    ik_j5_shift_ = detail::wrap_deg_fast(b[4]);
+    j5_centred_ = rep_centre_[4] == 0.0;
 }
 
 inline std::array<double, 6> Robot::model_angles_rad(const Joints& q) const noexcept {
@@ -499,16 +504,17 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
     for (int shoulder = 0; shoulder < 2; ++shoulder) {
         const double xp = shoulder == 0 ? n : -n;
         // θ1 = φ − β with (cos φ, sin φ) = (Cx, Cy)/ρ and (cos β, sin β) = (x', b)/ρ. On the J1 axis
-        // itself (ρ = 0, so b = 0) θ1 is free: 0 for the front branch, π for the back.
+        // itself (ρ = 0, so b = 0) θ1 is free: atan2 gives 0 or ±π.
         double c1 = 0.0, s1 = 0.0, th1 = 0.0;
-        if (rho2 > 0.0) {
+        if (rho2 > 1e-200) {  // (1/ρ² stays finite and exact to rounding)
             const double inv_rho2 = 1.0 / rho2;
             c1 = (C.x() * xp + C.y() * g.b) * inv_rho2;
             s1 = (C.y() * xp - C.x() * g.b) * inv_rho2;
             th1 = (shoulder == 1 && g.b == 0.0) ? th1_front + pi : detail::atan2_fast(s1, c1);
-        } else {
-            c1 = shoulder == 0 ? 1.0 : -1.0;
-            th1 = shoulder == 0 ? 0.0 : pi;
+        } else {  // on (or within 1e-100 mm of) the J1 axis: the general formula, with trigonometry
+            th1 = std::atan2(C.y(), C.x()) - std::atan2(g.b, xp);
+            c1 = std::cos(th1);
+            s1 = std::sin(th1);
         }
         if (shoulder == 0) th1_front = th1;
         const double u = xp - g.a1;
@@ -524,9 +530,11 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
         const double dir = detail::atan2_fast(u, v);
         const double dist = std::sqrt(u * u + v * v), glen = std::sqrt(gx * gx + gy * gy);
         // cos/sin of (dir − ψ3) and of δ = |ε| − |γ|; θ2 + θ3 = (dir − ψ3) ± δ for the two elbows.
-        const double inv_dist = dist > 0.0 ? 1.0 / dist : 0.0, inv_glen = glen > 0.0 ? 1.0 / glen : 0.0;
-        const double cdir = dist > 0.0 ? v * inv_dist : std::cos(dir), sdir = dist > 0.0 ? u * inv_dist : std::sin(dir);
-        const double cg = glen > 0.0 ? gx * inv_glen : 1.0, sg = glen > 0.0 ? gy * inv_glen : 0.0;
+        // (below 1e-100 mm the squares lose precision: the angles' own cos/sin instead)
+        const bool dist_ok = dist > 1e-100, glen_ok = glen > 1e-100;
+        const double inv_dist = dist_ok ? 1.0 / dist : 0.0, inv_glen = glen_ok ? 1.0 / glen : 0.0;
+        const double cdir = dist_ok ? v * inv_dist : std::cos(dir), sdir = dist_ok ? u * inv_dist : std::sin(dir);
+        const double cg = glen_ok ? gx * inv_glen : std::cos(gamma_abs), sg = glen_ok ? gy * inv_glen : std::sin(gamma_abs);
         const double cdp = cdir * cos_psi3_ + sdir * sin_psi3_, sdp = sdir * cos_psi3_ - cdir * sin_psi3_;
         const double cdelta = cos_eps * cg + sin_eps_abs * sg, sdelta = sin_eps_abs * cg - cos_eps * sg;
         // Rows of (Rz(θ1)·Ry(θ2+θ3))ᵀ·R = Rz(θ4)·Ry(θ5)·Rz(θ6) (columns 0 and 2 are all that is
@@ -566,14 +574,16 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
                                                             : std::array<double, 6>{th1, th2, th3, th4 + pi, -th5, th6 + pi};
                 IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
                 // Joint values wrapped into their windows without floor or division: every θ here
-                // lies in [−2π, 2π] (atan2 results, sums of two of them, or one plus π; the hint is
-                // wrapped above), so with the shifts pre-wrapped into (−180, 180] the offset from
-                // the window centre is within (−900, 900] and wrap_deg_small applies.
+                // lies in [−2π, 2π] (atan2 results, sums or differences of two of them, or one plus
+                // π; the hint is wrapped above), so |ik_scale·θ| ≤ 360 (720 for the coupled J3,
+                // two terms) and with the shift in (−180, 180] the offset from the window centre is
+                // at most 900 in magnitude: inside wrap_deg_small's 1260.
                 Joints q{};
                 for (std::size_t j = 0; j < 6; ++j) q[j] = ik_scale_[j] * th[j] + ik_shift_[j];
                 if (model_.mapping.j2_j3_coupled) q[2] -= ik_scale_[1] * th[1];
                 for (std::size_t j = 0; j < 6; ++j) q[j] = rep_centre_[j] + detail::wrap_deg_small(q[j]);
-                const double j5 = detail::wrap_deg_small(ik_scale_[4] * th[4] + ik_j5_shift_);
+                // the flip letter from the J5 value returned, as config_of() does
+                const double j5 = j5_centred_ ? q[4] : detail::wrap_deg_fast(q[4]);
                 s.joints_deg = q;
                 s.config.wrist = ((j5 > 0.0) == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
                 s.config.elbow = elbow_letter;

@@ -126,7 +126,7 @@ void BM_kdl_inverse_lma_one_solution(benchmark::State& state) {
 }
 BENCHMARK(BM_kdl_inverse_lma_one_solution);
 
-// The atan2 of the IK inner loop (detail::atan2_fast, ≤ 3 ulp) against glibc's correctly rounded
+// The atan2 of the IK inner loop (detail::atan2_fast, ≤ 3 ulp) against glibc's
 // std::atan2, on the same 1024 seeded pairs in every octant.
 std::vector<std::pair<double, double>> random_pairs() {
     std::mt19937_64 rng(20261212);

@@ -1,11 +1,14 @@
 #pragma once
 /// \file detail/atan2.hpp
 /// A faster atan2 for the inner loop of closed-form inverse kinematics (19 calls per pose; glibc's
-/// correctly rounded atan2 took ~60 % of the time there). Accuracy: within 3 ulp of the exact
-/// value for every finite input (tests/test_detail_atan2.cpp checks it against std::atan2 over
-/// millions of seeded inputs); 3 ulp of an angle ≤ π is ≤ 1.4e-15 rad, far below the 1e-9° the
-/// kinematics promise. Zeros, infinities, NaN and extreme magnitudes go to std::atan2, so every
-/// special case (signed zeros, ±π, ±π/2) is exactly std::atan2's.
+/// atan2, accurate to < 1 ulp, took ~60 % of the time there). Accuracy: within 3 ulp of
+/// std::atan2 (so within 4 ulp of the exact value) for every finite input —
+/// tests/test_detail_atan2.cpp checks it over millions of seeded inputs; 4 ulp of an angle ≤ π is
+/// ≤ 1.8e-15 rad, far below the 1e-9° the kinematics promise. (0, 0), infinities, NaN and extreme
+/// magnitudes go to std::atan2; signed zeros on the fast path keep their sign (copysign), so every
+/// special case (±0, ±π, ±π/2) is exactly std::atan2's. The NaN guard relies on IEEE comparisons:
+/// compiled with -ffinite-math-only / -ffast-math a NaN input is undefined behaviour here, as it
+/// is for the rest of the library under those flags.
 ///
 /// Method (written for this project): reduce to t = min(|x|,|y|) / max(|x|,|y|) ∈ [0, 1]; take the
 /// nearest c = k/16; atan t = atan c + atan r with r = (t − c)/(1 + t·c), |r| ≤ 1/32 (the
