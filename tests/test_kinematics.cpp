@@ -27,6 +27,14 @@ Joints random_joints(const cf::Robot& robot, std::mt19937_64& rng) {
 
 double angle_diff_deg(double a, double b) { return std::abs(cf::wrap_deg(a - b)); }
 
+// Centre of the 360° window IK returns joint j in: 0 for the CONFIG turn joints, else the middle of
+// its limit range (the definition, written independently of the implementation's pre-computed one).
+double ik_window_centre(const cf::RobotModel& m, std::size_t j) {
+    const auto& turns = m.config_convention.turn_joints;
+    const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
+    return turn ? 0.0 : 0.5 * (m.limits.min_deg[j] + m.limits.max_deg[j]);
+}
+
 double max_joint_diff_mod360(const Joints& a, const Joints& b) {
     double m = 0.0;
     for (std::size_t i = 0; i < 6; ++i) m = std::max(m, angle_diff_deg(a[i], b[i]));
@@ -139,10 +147,7 @@ TEST_P(KinematicsPreset, ForwardInverseForwardOver100000RandomJointSets) {
                 ASSERT_EQ(s.config, robot.config_of(s.joints_deg)) << "case " << i;
             }
             for (std::size_t j = 0; j < 6; ++j) {
-                const auto& lim = robot.model().limits;
-                const auto& turns = robot.model().config_convention.turn_joints;
-                const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
-                const double centre = turn ? 0.0 : 0.5 * (lim.min_deg[j] + lim.max_deg[j]);
+                const double centre = ik_window_centre(robot.model(), j);
                 ASSERT_GT(s.joints_deg[j], centre - 180.0) << "case " << i << " J" << j + 1;
                 ASSERT_LE(s.joints_deg[j], centre + 180.0) << "case " << i << " J" << j + 1;
             }
@@ -576,9 +581,7 @@ TEST(Kinematics, UnusualMappingsRoundTripWithTheirWindowsAndConfig) {
                     ASSERT_EQ(s.config, robot.config_of(s.joints_deg)) << m.name << " case " << i;
                 }
                 for (std::size_t j = 0; j < 6; ++j) {
-                    const auto& turns = m.config_convention.turn_joints;
-                    const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
-                    const double centre = turn ? 0.0 : 0.5 * (m.limits.min_deg[j] + m.limits.max_deg[j]);
+                    const double centre = ik_window_centre(m, j);
                     ASSERT_GT(s.joints_deg[j], centre - 180.0 - 1e-9) << m.name << " case " << i << " J" << j + 1;
                     ASSERT_LE(s.joints_deg[j], centre + 180.0 + 1e-9) << m.name << " case " << i << " J" << j + 1;
                 }

@@ -291,6 +291,16 @@ private:
     };
     [[nodiscard]] ArmState arm_state(const std::array<double, 6>& theta) const noexcept;
     [[nodiscard]] Config config_from(const Joints& q, const ArmState& arm) const noexcept;
+    // The CONFIG letters (the table at config_of), shared by config_from and inverse_impl.
+    [[nodiscard]] Wrist wrist_letter(double j5_wrapped_deg) const noexcept {
+        return ((j5_wrapped_deg > 0.0) == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
+    }
+    // ε > 0: the forearm is turned "forward" (about +y of the arm plane) relative to the upper arm,
+    // which puts the elbow above the shoulder→wrist line when the wrist is in front, below it when
+    // the wrist is behind (the arm then reaches backward). sin ε = ±0 counts as both (U).
+    [[nodiscard]] static Elbow elbow_letter(bool front, double sin_eps) noexcept {
+        return (front ? (sin_eps >= 0.0) : (sin_eps <= 0.0)) ? Elbow::Up : Elbow::Down;
+    }
     [[nodiscard]] std::string reach_message(const Pose& world_T_flange) const;
 
     RobotModel model_;
@@ -437,17 +447,10 @@ inline Robot::ArmState Robot::arm_state(const std::array<double, 6>& th) const n
 
 inline Config Robot::config_from(const Joints& q, const ArmState& arm) const noexcept {
     Config c;
-    const double j5 = detail::wrap_deg_fast(q[4]);
-    const bool positive = j5 > 0.0;
-    c.wrist = (positive == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
+    c.wrist = wrist_letter(detail::wrap_deg_fast(q[4]));
     const bool front = arm.x_prime >= 0.0;
     c.arm = front ? Arm::Front : Arm::Back;
-    // ε > 0: the forearm is turned "forward" (about +y of the arm plane) relative to the upper arm,
-    // which puts the elbow above the shoulder→wrist line when the wrist is in front, below it
-    // when the wrist is behind (the arm then reaches backward).
-    const double s = arm.sin_eps;
-    const bool up = front ? (s >= 0.0) : (s <= 0.0);
-    c.elbow = up ? Elbow::Up : Elbow::Down;
+    c.elbow = elbow_letter(front, arm.sin_eps);
     for (std::size_t k = 0; k < 3; ++k) {
         c.turns[k] = detail::turn_of(q[static_cast<std::size_t>(model_.config_convention.turn_joints[k])]);
     }
@@ -563,12 +566,7 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
             const double m0 = c4 * w00 + s4 * w10;
             const double m1 = -s4 * w00 + c4 * w10;
             const double th6 = detail::atan2_fast(m1, w22 * m0 - s5 * w20);
-            // ε > 0: the forearm is turned "forward" (about +y of the arm plane) relative to the upper
-            // arm, which puts the elbow above the shoulder→wrist line when the wrist is in front,
-            // below it when the wrist is behind (the arm then reaches backward). As config_from().
-            const bool eps_nonneg = sigma > 0.0 || sin_eps_abs == 0.0;
-            const bool eps_nonpos = sigma < 0.0 || sin_eps_abs == 0.0;
-            const Elbow elbow_letter = (front ? eps_nonneg : eps_nonpos) ? Elbow::Up : Elbow::Down;
+            const Elbow elbow_l = elbow_letter(front, sigma * sin_eps_abs);
             for (int wrist = 0; wrist < 2; ++wrist) {
                 const std::array<double, 6> th = wrist == 0 ? std::array<double, 6>{th1, th2, th3, th4, th5, th6}
                                                             : std::array<double, 6>{th1, th2, th3, th4 + pi, -th5, th6 + pi};
@@ -585,8 +583,8 @@ inline IkSolutions Robot::inverse_impl(const Pose& world_T_flange, double theta4
                 // the flip letter from the J5 value returned, as config_of() does
                 const double j5 = j5_centred_ ? q[4] : detail::wrap_deg_fast(q[4]);
                 s.joints_deg = q;
-                s.config.wrist = ((j5 > 0.0) == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
-                s.config.elbow = elbow_letter;
+                s.config.wrist = wrist_letter(j5);
+                s.config.elbow = elbow_l;
                 s.config.arm = arm;
                 s.config.turns = {0, 0, 0};  // every turn joint was wrapped into (−180, 180] above
                 s.within_limits = within_limits(q);
