@@ -11,6 +11,7 @@ option(CELLFRAME_BUILD_TESTS "Build the tests (GoogleTest)" ${PROJECT_IS_TOP_LEV
 option(CELLFRAME_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(CELLFRAME_BUILD_BENCHMARKS "Build the benchmarks target (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(CELLFRAME_BUILD_CLI "Build and install the cellframe command-line tool (needs CLI11, nlohmann-json)" ${PROJECT_IS_TOP_LEVEL})
+option(CELLFRAME_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev; on when pybind11 is found)" ${PROJECT_IS_TOP_LEVEL})
 option(CELLFRAME_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CELLFRAME_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 
@@ -22,9 +23,10 @@ if(CELLFRAME_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- library: header-mostly, compiled parts in src/ (the CLI in src/cli/ is separate) -------------
+# ---- library: header-mostly, compiled parts in src/ (the CLI in src/cli/ and the Python module in
+# src/python/ are separate) ------------------------------------------------------------------------
 file(GLOB_RECURSE CELLFRAME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER CELLFRAME_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER CELLFRAME_SOURCES EXCLUDE REGEX "/src/(cli|python)/")
 file(GLOB_RECURSE CELLFRAME_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/cellframe/*.hpp)
 # The version header, generated from project(VERSION) above: the one place the version is written.
 set(CELLFRAME_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
@@ -62,6 +64,26 @@ if(CELLFRAME_BUILD_CLI AND CELLFRAME_CLI_SOURCES)
                                                    CELLFRAME_SOURCE_DOCS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/docs")
 endif()
 
+# ---- Python module `cellframe` (pybind11) ---------------------------------------------------------
+# Built into build/python/ (PYTHONPATH=build/python), installed into the interpreter's
+# site-packages under the install prefix (docs/python.md).
+set(CELLFRAME_PYTHON_BUILT OFF)
+if(CELLFRAME_BUILD_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    file(GLOB CELLFRAME_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cpp)
+    pybind11_add_module(cellframe_python MODULE ${CELLFRAME_PYTHON_SOURCES})
+    set_target_properties(cellframe_python PROPERTIES OUTPUT_NAME cellframe
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+    target_link_libraries(cellframe_python PRIVATE cellframe::cellframe cellframe_warnings)
+    set(CELLFRAME_PYTHON_BUILT ON)
+  else()
+    message(STATUS "cellframe: the Python module is not built: pybind11 (Debian pybind11-dev) or the Python "
+                   "development files (python3-dev) were not found")
+  endif()
+endif()
+
 # ---- examples, tests, benchmarks -----------------------------------------------------------------
 if(CELLFRAME_BUILD_TESTS)
   enable_testing()
@@ -89,6 +111,15 @@ if(CELLFRAME_INSTALL)
   install(TARGETS cellframe EXPORT cellframeTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  if(CELLFRAME_PYTHON_BUILT)
+    # site-packages relative to the prefix, as the interpreter searches it (Debian: lib/python3.X/dist-packages)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                      "import sys, sysconfig; v = '%d.%d' % sys.version_info[:2]; d = 'lib/python%s/dist-packages' % v; print(d if any(p.endswith(d) for p in sys.path) else sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}).lstrip('/'))"
+                    OUTPUT_VARIABLE CELLFRAME_PYTHON_SITEARCH OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(CELLFRAME_PYTHON_INSTALL_DIR "${CELLFRAME_PYTHON_SITEARCH}" CACHE STRING
+        "Where cmake --install puts the Python module, relative to the prefix")
+    install(TARGETS cellframe_python LIBRARY DESTINATION ${CELLFRAME_PYTHON_INSTALL_DIR})
+  endif()
   if(TARGET cellframe_cli)
     install(TARGETS cellframe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()

@@ -6,9 +6,9 @@ folder. A file may include cellframe headers of its own layer and of the layers 
 one of a later layer:
 
     core (core/, detail/, version.hpp) -> frames -> teach -> cell -> kinematics -> calibration
-    -> fanuc -> cli (src/cli/)
+    -> fanuc -> report -> cli (src/cli/) -> python (src/python/)
 
-The umbrella header cellframe.hpp includes everything and is exempt; only the CLI may include it. Prints every violation as
+The umbrella header cellframe.hpp includes everything and is exempt; only the CLI and the Python module may include it. Prints every violation as
 "file:line: ..." and exits 1 when there is one; exits 0 and prints a one-line summary otherwise.
 
 Usage: check_layers.py [REPOSITORY_ROOT]
@@ -18,7 +18,7 @@ import pathlib
 import re
 import sys
 
-LAYERS = ["core", "frames", "teach", "cell", "kinematics", "calibration", "fanuc", "cli"]
+LAYERS = ["core", "frames", "teach", "cell", "kinematics", "calibration", "fanuc", "report", "cli", "python"]
 # folders (relative to include/cellframe/ or src/) that belong to a layer other than their name
 ALIASES = {"detail": "core"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](cellframe/[^>"]+)[>"]')
@@ -56,7 +56,7 @@ def main() -> int:
                     continue
                 target = pathlib.PurePosixPath(m.group(1)).relative_to("cellframe")
                 if target.as_posix() == "cellframe.hpp":
-                    if own == "cli":
+                    if own in ("cli", "python"):
                         continue  # the top layer may use everything
                     problems.append(f"{shown}/{rel}:{number}: includes the umbrella header; include what is used")
                     continue
