@@ -11,6 +11,10 @@ namespace cellframe::python {
 /// every cellframe::Error into it. Registered first.
 void bind_error(pybind11::module_& m);
 
+/// cellframe.Pose and cellframe.Xyzwpr (src/python/bind_pose.cpp). Registered second: every
+/// other part uses them.
+void bind_pose(pybind11::module_& m);
+
 /// Pose, conventions, points, CONFIG, frame tables, robots and kinematics, motion checks, .LS
 /// programs (src/python/bind_core*.cpp).
 void bind_core(pybind11::module_& m);
