@@ -69,6 +69,11 @@ if(TARGET cellframe_cli)
                          "-DEXPECT=--robot|--device|--force|--json|name,j1,j2,j3,j4,j5,j6,mx,my,mz|Example:")
   cellframe_add_cli_test(help_ls_compensate help.cmake "-DWORDS=ls|compensate"
                          "-DEXPECT=--robot|--calibration|--uframe|--utool|--dry-run|Example: cellframe ls compensate")
+  # robot A -> robot B (ls transfer --calibration-a/-b) against simulated robots (checked by the simulation's own FK)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    cellframe_add_cli_test(ls_transfer_robot ls_transfer_robot.cmake -DPYTHON=${Python3_EXECUTABLE})
+  endif()
   # cell align and workcell against simulated truth, and their help
   cellframe_add_cli_test(cell cell.cmake)
   cellframe_add_cli_test(help_cell_align help.cmake "-DWORDS=cell|align"

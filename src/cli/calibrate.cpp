@@ -37,6 +37,7 @@
 #include <cstring>
 #endif
 
+#include "calibration_file.hpp"
 #include "common.hpp"
 #include "json.hpp"
 #include "ls_common.hpp"
@@ -227,6 +228,8 @@ struct FieldReader {
     }
 };
 
+}  // namespace
+
 Calibration read_calibration(const std::string& path, const Robot& robot, const char* option) {
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(ErrorCode::IoError, option, " ", path, ": cannot open the file for reading: check the path");
@@ -308,6 +311,8 @@ Calibration read_calibration(const std::string& path, const Robot& robot, const 
     }
     return cal;
 }
+
+namespace {
 
 // ---- calibrate plan ----------------------------------------------------------------------------
 

@@ -27,6 +27,7 @@
 #include "json.hpp"
 #include "ls_common.hpp"
 #include "ls_robot.hpp"
+#include "ls_transfer_robot.hpp"
 
 namespace cellframe::cli {
 
@@ -48,6 +49,7 @@ constexpr const char* ut_table_limit =
 
 struct TransferOptions {
     std::string file, fixture_a, fixture_b, points_a, points_b, base_b_t_base_a, alignment;
+    std::string calibration_a, calibration_b;  ///< robot A -> robot B (ls_transfer_robot.cpp)
     std::vector<std::string> uframes_a, tools_a, tools_b;
     bool json = false, brief = false;
     SelectionOptions sel;
@@ -116,12 +118,54 @@ void check_uframes_given(const Program& prog, const PointSelection& sel, const s
     throw UsageError(os.str());
 }
 
+/// `ls transfer --calibration-a --calibration-b`: the options checked, the program read and its
+/// frames checked here as for the cell transfer, the transfer itself in ls_transfer_robot.cpp.
+void run_robot_to_robot(const TransferOptions& o, const FrameTable& frames_a, const std::set<int>& uf_given,
+                        const std::set<int>& ut_given, const std::vector<RobotTool>& tools_b) {
+    if (o.calibration_a.empty() || o.calibration_b.empty()) {
+        throw UsageError(
+            "--calibration-a and --calibration-b go together: the calibration files of robot A and robot B "
+            "('cellframe calibrate -o')");
+    }
+    if (!o.robot.axis_offsets.empty() || o.robot.arm_base_fixed || o.robot.robot_group != 1) {
+        throw UsageError(
+            "--axis-offset, --arm-base-fixed and --robot-group are for the cell transfer with nominal kinematics: "
+            "the robot A -> robot B transfer (--calibration-a/-b) converts group 1, the calibrated arm");
+    }
+    CalibratedTransferInput in;
+    in.file = o.file;
+    in.calibration_a = o.calibration_a;
+    in.calibration_b = o.calibration_b;
+    in.robot = o.robot.robot;
+    in.frames_a = frames_a;
+    in.utools_given = ut_given;
+    in.tools_b = tools_b;
+    in.skip_unsolved = o.robot.skip_unsolved;
+    in.json = o.json;
+    in.brief = o.brief;
+    in.selection = make_selection(o.sel);
+    if (in.selection.groups.empty()) in.selection.groups = {1};  // the calibrated arm
+    const std::filesystem::path out = resolve_output(o.file, o.out);
+    const bool aligned =
+        !o.fixture_a.empty() || !o.points_a.empty() || !o.base_b_t_base_a.empty() || !o.alignment.empty();
+    if (aligned) {
+        in.alignment = align(o);
+    } else {
+        in.alignment.method = "none given: robot B stands where robot A stood (base_B_T_base_A = identity)";
+    }
+    Program prog = fanuc::read_ls(o.file);
+    check_selection(prog, o.sel, in.selection, fanuc::FrameScope::Any);
+    check_uframes_given(prog, in.selection, uf_given, frames_a);
+    run_calibrated_transfer(prog, in, out, o.out);
+}
+
 void run_transfer(const TransferOptions& o) {
     const bool frames_given = !o.fixture_a.empty() || !o.fixture_b.empty();
     const bool points_given = !o.points_a.empty() || !o.points_b.empty();
     const int ways =
         int{frames_given} + int{points_given} + int{!o.base_b_t_base_a.empty()} + int{!o.alignment.empty()};
-    if (ways != 1) {
+    const bool calibrated = !o.calibration_a.empty() || !o.calibration_b.empty();
+    if (ways != 1 && !(calibrated && ways == 0)) {
         throw UsageError(
             "give the alignment of the cells in exactly one way: the fixture as frames (--fixture-a and "
             "--fixture-b), as alignment points (--points-a and --points-b), base_B_T_base_A itself "
@@ -158,6 +202,10 @@ void run_transfer(const TransferOptions& o) {
             if (t.utool == n) throw UsageError(message("--tool-b gives UT ", n, " twice"));
         }
         tools_b.push_back({n, pose});
+    }
+    if (calibrated) {
+        run_robot_to_robot(o, frames_a, uf_given, ut_a, tools_b);
+        return;
     }
     const PointSelection sel = make_selection(o.sel);
     const std::filesystem::path out = resolve_output(o.file, o.out);
@@ -266,11 +314,24 @@ void add_ls_transfer_command(CLI::App& ls, Action& action) {
                   "UTOOL[N] as taught on robot B; the points absorb UT_B^-1 * UT_A and cell B keeps robot A's UTOOL "
                   "values")
         ->type_name("N=X,Y,Z,W,P,R");
+    s->add_option("--calibration-a", o->calibration_a,
+                  "Robot A -> robot B: the calibration file of robot A ('cellframe calibrate -o'); with "
+                  "--calibration-b every point (Cartesian and joint, group 1) is converted so that robot B really "
+                  "reaches where robot A really reached; alignment optional (default: B where A stood)")
+        ->type_name("A.json");
+    s->add_option("--calibration-b", o->calibration_b,
+                  "Robot A -> robot B: the calibration file of robot B (the same robot model)")
+        ->type_name("B.json");
     add_selection_options(*s, o->sel);
     add_robot_options(*s, o->robot, RobotEditKind::Transfer);
     add_output_options(*s, o->out);
     s->add_flag("--brief", o->brief, "Print the summary only, not every point");
     s->add_flag("--json", o->json, "Print the report as JSON");
+    s->footer(
+        "Example: cellframe ls transfer PICK.LS --fixture-a 1200,300,0,0,0,90 --fixture-b 1180,310,2,0,0,89.5 "
+        "--uframe-a 1=1200,300,0,0,0,90 -o PICK_B.LS\n"
+        "Example: cellframe ls transfer PICK.LS --calibration-a calA.json --calibration-b calB.json --tool-a "
+        "1=0,0,150,0,0,0 -o PICK_B.LS   (robot A -> robot B; docs/cli.md, \"Robot A to robot B\")");
     s->callback([&action, o] { action = [o] { run_transfer(*o); }; });
 }
 
