@@ -18,7 +18,7 @@ if(TARGET cellframe_cli)
     "ls_info=ls|info=FILE|--json|--points|--brief"
     "ls_shift=ls|shift=--offset|--old-frame|--new-frame|--inverse|--uframe|--points|--in-place|--dry-run|--force|byte for byte"
     "ls_tool_shift=ls|tool-shift=--old-tool|--new-tool|keeps the OLD values|NEW tool's|tip reaches exactly where the old tool's"
-    "ls_transfer=ls|transfer=--fixture-a|--fixture-b|--points-a|--points-b|--uframe-a|--tool-b|Eq. 22-24|name,fx,fy,fz,mx,my,mz"
+    "ls_transfer=ls|transfer=--fixture-a|--fixture-b|--points-a|--points-b|--uframe-a|--tool-b|Eq. 22-24|name,fx,fy,fz,mx,my,mz|--calibration-a|--calibration-b|Example: cellframe ls transfer"
     "convert=convert=--from|--to|--invert|--project|--json|kuka|abb|yaskawa|staubli|ur|kawasaki|mitsubishi|doosan|matrix"
     "teach=teach=tool|frame"
     "teach_tool=teach|tool=--method|six-xz|six-xy|residuals|--json|name,x,y,z,w,p,r|decimal commas"
@@ -46,7 +46,7 @@ if(TARGET cellframe_cli)
   cellframe_add_cli_test(vision vision.cmake)
   cellframe_add_cli_test(help_vision help.cmake "-DWORDS=vision" "-DEXPECT=offset|grid")
   cellframe_add_cli_test(help_vision_offset help.cmake "-DWORDS=vision|offset"
-                         "-DEXPECT=--mode|--reference|--found|--ufcal|--offset-frame|--reference-snap|--tool|--apply|Example: cellframe vision offset")
+                         "-DEXPECT=--mode|--reference|--found|--calibration|--ufcal|--offset-frame|--reference-snap|--tool|--apply|Example: cellframe vision offset")
   # grid calibration against simulated cameras, and the help of `vision grid`
   cellframe_add_cli_test(vision_grid vision_grid.cmake)
   cellframe_add_cli_test(help_vision_grid help.cmake "-DWORDS=vision|grid"

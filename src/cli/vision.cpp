@@ -23,10 +23,12 @@
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +54,7 @@ struct VisionOffsetOptions {
     double score = 100.0;
     std::string ufcal, offset_frame, calibration_flange, flange_vis, reference_snap, found_snap, tool;
     std::string apply;
+    std::string grid;  ///< --calibration: the `vision grid --json` document; finds are then pixels
     bool json = false, brief = false;
     SelectionOptions sel;
     OutputOptions out;
@@ -96,8 +99,19 @@ FindStatus parse_status(const std::string& text) {
 /// A find as the library takes it: x,y,roll (a 2D measurement, Vision2d, completed with --part-z
 /// and no tilt by vision_pose) or X,Y,Z,W,P,R (the whole vis_T_obj, e.g. of a 3D sensor). The
 /// values' plausibility is the library's to refuse (Error(OutOfRange), exit 2).
-Pose parse_find(const std::string& text, const std::string& option, const VisionOffsetOptions& o) {
+Pose parse_find(const std::string& text, const std::string& option, const VisionOffsetOptions& o,
+                const GridCalibration* grid = nullptr, std::optional<PixelFind>* pixels = nullptr) {
     const std::vector<double> v = parse_number_list(text, option);
+    if (grid) {
+        if (v.size() != 3) {
+            throw UsageError(message(option, " with --calibration expects the find in the image as u,v,angle (pixels, ",
+                                     "pixels, deg from +u towards +v), got ", v.size(), " numbers in \"", text,
+                                     "\"; without --calibration give x,y,roll in the vision frame"));
+        }
+        const PixelFind f{v[0], v[1], v[2]};
+        if (pixels) *pixels = f;
+        return vision_pose(grid->measure(f), o.part_z, 0.0, 0.0);
+    }
     if (v.size() == 3) return vision_pose(Vision2d{v[0], v[1], v[2]}, o.part_z, 0.0, 0.0);
     if (v.size() == 6) {
         if (o.part_z_opt->count() > 0) {
@@ -136,7 +150,57 @@ struct VisionResult {
     std::string frame;         ///< where the offset applies, in words
     std::string frame_key;     ///< "ufcal", "offset_frame" or "tool"
     bool tool_offset = false;  ///< P' = P·O (gripper) instead of P' = O·P
+    std::optional<PixelFind> reference_px, found_px;  ///< the finds in the image (--calibration)
 };
+
+/// The grid calibration `vision grid --json` printed (--calibration FILE): its vis_H_pixel and
+/// min_dot_weight, all GridCalibration::measure needs. Throws Error(IoError) for a file that cannot
+/// be read, Error(ParseError) naming the field for anything else.
+GridCalibration read_grid_calibration(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(ErrorCode::IoError, "--calibration ", path, ": cannot open the file for reading: check the path");
+    std::ostringstream text;
+    text << in.rdbuf();
+    const json j = json::parse(text.str(), nullptr, false);
+    auto bad = [&](const std::string& what) {
+        fail(ErrorCode::ParseError, "--calibration ", path, ": ", what,
+             " (give the document of 'cellframe vision grid DOTS.csv --json > grid.json'; docs/cli.md, \"Vision "
+             "offsets\")");
+    };
+    if (j.is_discarded()) bad("not a JSON file");
+    if (!j.is_object() || !j.contains("command") || j["command"] != "vision grid") {
+        bad("not the result of 'vision grid' (its \"command\" is not \"vision grid\")");
+    }
+    GridCalibration cal;
+    if (!j.contains("vis_H_pixel") || !j["vis_H_pixel"].is_array() || j["vis_H_pixel"].size() != 3) {
+        bad("field 'vis_H_pixel' must be 3 rows of 3 numbers");
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        const json& row = j["vis_H_pixel"][i];
+        if (!row.is_array() || row.size() != 3) bad("field 'vis_H_pixel' must be 3 rows of 3 numbers");
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (!row[k].is_number() || !std::isfinite(row[k].get<double>())) {
+                bad(message("field 'vis_H_pixel[", i, "][", k, "]' must be a finite number, found ",
+                            printable(row[k].dump())));
+            }
+            cal.vis_H_pixel(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = row[k].get<double>();
+        }
+    }
+    if (!j.contains("min_dot_weight") || !j["min_dot_weight"].is_number() ||
+        !(j["min_dot_weight"].get<double>() > 0.0) || !std::isfinite(j["min_dot_weight"].get<double>())) {
+        bad("field 'min_dot_weight' must be a positive number");
+    }
+    cal.min_dot_weight = j["min_dot_weight"].get<double>();
+    if (j.contains("mm_per_pixel") && j["mm_per_pixel"].is_number()) cal.mm_per_pixel = j["mm_per_pixel"].get<double>();
+    if (j.contains("angles_reversed") && j["angles_reversed"].is_boolean()) {
+        cal.angles_reversed = j["angles_reversed"].get<bool>();
+    }
+    return cal;
+}
+
+json pixel_json(const std::optional<PixelFind>& f) {
+    return f ? json{{"u", f->u}, {"v", f->v}, {"angle_deg", f->angle_deg}} : json(nullptr);
+}
 
 VisionResult compute(const VisionOffsetOptions& o) {
     VisionResult r;
@@ -233,9 +297,13 @@ VisionResult compute(const VisionOffsetOptions& o) {
     }
 
     // the library: finds, then the offset (a failed find throws FindFailed before any offset exists)
-    r.vis_T_obj_ref = parse_find(o.reference, "--reference", o);
-    const FindResult find = status == FindStatus::Found ? FindResult::found(parse_find(o.found, "--found", o), o.score)
-                                                        : FindResult::failed(status, o.reason);
+    std::optional<GridCalibration> grid;
+    if (!o.grid.empty()) grid = read_grid_calibration(o.grid);
+    const GridCalibration* g = grid ? &*grid : nullptr;
+    r.vis_T_obj_ref = parse_find(o.reference, "--reference", o, g, &r.reference_px);
+    const FindResult find = status == FindStatus::Found
+                                ? FindResult::found(parse_find(o.found, "--found", o, g, &r.found_px), o.score)
+                                : FindResult::failed(status, o.reason);
     r.vis_T_obj_found = find.vis_T_obj();  // throws Error(FindFailed) for a failed find
     switch (m) {
         case VisionMode::Fixed:
@@ -312,7 +380,11 @@ json result_json(const VisionResult& r, const VisionOffsetOptions& o) {
             {"offset_kind", r.tool_offset ? "tool" : "frame"},
             {"applies_in", r.frame_key},
             {"composition", composition(r)},
-            {"instruction", r.tool_offset ? "Tool_Offset,PR[x]" : "Offset,PR[x]"}};
+            {"instruction", r.tool_offset ? "Tool_Offset,PR[x]" : "Offset,PR[x]"},
+            {"grid", o.grid.empty() ? json(nullptr)
+                                    : json{{"calibration", o.grid},
+                                           {"reference_px", pixel_json(r.reference_px)},
+                                           {"found_px", pixel_json(r.found_px)}}}};
 }
 
 std::string find_text(const Pose& T) {
@@ -324,8 +396,17 @@ std::string find_text(const Pose& T) {
 }
 
 void print_result(const VisionResult& r, const VisionOffsetOptions& o) {
-    std::cout << "Vision offset, " << mode_title(r.mode) << "\n"
-              << "  reference part  " << find_text(r.vis_T_obj_ref) << "   (in the vision frame, mm, deg)\n"
+    std::cout << "Vision offset, " << mode_title(r.mode) << "\n";
+    if (r.reference_px) {
+        auto px = [](const PixelFind& f) {
+            return message("u ", format_number(f.u), "  v ", format_number(f.v), "  angle ", format_number(f.angle_deg));
+        };
+        std::cout << "  finds in the image through the grid calibration " << printable(o.grid) << ": reference "
+                  << px(*r.reference_px);
+        if (r.found_px) std::cout << ", found " << px(*r.found_px);
+        std::cout << " (pixels, deg)\n";
+    }
+    std::cout << "  reference part  " << find_text(r.vis_T_obj_ref) << "   (in the vision frame, mm, deg)\n"
               << "  found part      " << find_text(*r.vis_T_obj_found) << "   (score " << format_number(o.score, 1)
               << ")\n";
     if (r.flange_T_vis)
@@ -651,6 +732,10 @@ void add_vision_commands(CLI::App& app, Action& action) {
                   "or X,Y,Z,W,P,R")
         ->type_name("x,y,roll");
     s->add_option("--found", o->found, "The part found now, as --reference")->type_name("x,y,roll");
+    s->add_option("--calibration", o->grid,
+                  "The camera's grid calibration, the JSON of 'cellframe vision grid DOTS.csv --json': --reference "
+                  "and --found are then the pattern as found in the image, u,v,angle (pixels; deg from +u towards +v)")
+        ->type_name("GRID.json");
     o->part_z_opt = s->add_option("--part-z", o->part_z,
                                   "The height (mm) of the part's pattern above the vision plane, for x,y,roll finds "
                                   "(default 0: the pattern on the calibration plane)")
@@ -707,6 +792,8 @@ void add_vision_commands(CLI::App& app, Action& action) {
         "         cellframe vision offset --mode fixed --ufcal 800,0,0,0,0,0 --reference 100,50,0 --found "
         "103.2,48.9,1.5 "
         "--apply PICK.LS --uframe 1 -o PICK_FOUND.LS\n"
+        "         cellframe vision grid dots.csv --json > grid.json; cellframe vision offset --mode fixed --ufcal "
+        "800,0,0,0,0,0 --calibration grid.json --reference 795.85,736.47,79.66 --found 993.60,628.90,-90.88\n"
         "         cellframe vision offset --mode flange --calibration-flange 1050,180,600,180,0,10 --ufcal "
         "1085.051,211.566,440,0,0,-20 --reference-snap 1103.879,219.963,600,180,0,25 --found-snap "
         "1020.158,118.890,600,180,0,-30 --reference 59.849,28.539,60 --found -85.068,192.820,124\n"

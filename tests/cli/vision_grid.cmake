@@ -171,3 +171,33 @@ list(JOIN four "\n" four)
 file(WRITE ${WORK}/four.csv "${four}\n")
 cf_run(r vision grid four.csv)
 cf_expect(r RC 0 OUT "WARNING ExactFit: exactly four dots")
+
+# ---- vision offset --calibration: finds given as pixels of the tilted camera, mapped through its grid
+# calibration (the JSON of vision grid): the offset of the true finds in Vis. Truth: reference
+# (12.5, -7.25, roll 40), found (-35, 22, roll -150) in Vis, so O = found * reference^-1 is the
+# rotation 170 deg and the translation (-23.948852375432644, 12.689541569824863) mm.
+cf_run(g vision grid vision_grid_tilted.csv --json)
+cf_expect(g RC 0)
+file(WRITE ${WORK}/grid.json "${g_out}")
+cf_run(o vision offset --mode fixed --ufcal 800,0,0,0,0,0 --calibration grid.json --reference ${GRID_FIND0_TILTED}
+         --found ${GRID_FIND1_TILTED} --json)
+cf_expect(o RC 0 EMPTY_ERR)
+cf_check_keys("${o_out}" "-23.948852375432644,12.689541569824863,0,0,0,170" 0.000001 "offset from pixel finds"
+              PATH offset xyzwpr KEYS x y z w p r)
+cf_json_equal("${o_out}" "grid.json" grid calibration)
+cf_run(o vision offset --mode fixed --ufcal 800,0,0,0,0,0 --calibration grid.json --reference ${GRID_FIND0_TILTED}
+         --found ${GRID_FIND1_TILTED})
+cf_expect(o RC 0 OUT "finds in the image through the grid calibration grid.json" "x 12.500  y -7.250  roll 40.000"
+                     "R  170.000")
+# refusals: a pose where pixels are expected, a file that is not a grid calibration, a missing field
+cf_run(r vision offset --mode fixed --calibration grid.json --reference 1,2,3,4,5,6 --found ${GRID_FIND1_TILTED})
+cf_expect(r RC 1 ERR "--reference with --calibration expects the find in the image as u,v,angle")
+file(WRITE ${WORK}/notgrid.json "{\"command\": \"vision offset\"}")
+cf_run(r vision offset --mode fixed --calibration notgrid.json --reference 1,2,3 --found 1,2,3)
+cf_expect(r RC 2 ERR "ParseError" "not the result of 'vision grid'")
+string(REPLACE "\"min_dot_weight\"" "\"min_weight\"" bad "${g_out}")
+file(WRITE ${WORK}/badgrid.json "${bad}")
+cf_run(r vision offset --mode fixed --calibration badgrid.json --reference 1,2,3 --found 1,2,3)
+cf_expect(r RC 2 ERR "field 'min_dot_weight' must be a positive number")
+cf_run(r vision offset --mode fixed --calibration missing.json --reference 1,2,3 --found 1,2,3)
+cf_expect(r RC 2 ERR "IoError" "missing.json: cannot open")
