@@ -198,6 +198,10 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
         if (!s) throw;
         v.status = *s;
         v.reason = e.what();
+        // the library numbers the point within the one-point list it was given: the report names it
+        for (const char* prefix : {"point 1: ", "joint point 1: "}) {
+            if (v.reason.rfind(prefix, 0) == 0) v.reason.erase(0, std::string(prefix).size());
+        }
     };
     fanuc::EditReport report = fanuc::edit_points(
         prog, in.selection,
@@ -317,7 +321,9 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
     std::cout << "  alignment: " << in.alignment.method << "\n";
     print_alignment_fits(std::cout, in.alignment);
     std::cout << "  base_B_T_base_A  " << xyzwpr_text(baseB_T_baseA.xyzwpr()) << "\n";
-    for (const auto& u : offsets) {
+    const Xyzwpr x = baseB_T_baseA.xyzwpr();
+    const bool moved = x.x != 0.0 || x.y != 0.0 || x.z != 0.0 || x.w != 0.0 || x.p != 0.0 || x.r != 0.0;
+    for (const auto& u : moved ? offsets : std::vector<fanuc::UframeOffset>{}) {
         std::cout << "  UF " << u.uframe << " keeps its values on robot B (before compensation its points move by Oc = "
                   << xyzwpr_text(u.offset.xyzwpr()) << ")\n";
     }
