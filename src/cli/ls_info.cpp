@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "ls_common.hpp"
 #include "progress.hpp"
@@ -35,7 +36,40 @@ struct InfoOptions {
     std::string points;
     bool json = false;
     bool brief = false;
+    bool csv = false;  ///< --csv: the points as a table
 };
+
+/// `ls info --csv`: one row per group of every listed position, the values as read (docs/cli.md,
+/// "ls info"): point,comment,group,representation,taught,uf,ut,config,x,y,z,w,p,r,j1..j9,e1..e3;
+/// the cells a group does not have are empty (joints of a Cartesian group, an untaught value).
+void print_points_csv(const Program& prog, const std::function<bool(int)>& listed) {
+    StdoutBuffer out;
+    out << "point,comment,group,representation,taught,uf,ut,config,x,y,z,w,p,r,j1,j2,j3,j4,j5,j6,j7,j8,j9,e1,e2,e3\n";
+    auto axes = [&](const std::vector<fanuc::AxisValue>& v, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out << ",";
+            if (i < v.size() && !v[i].untaught) out << csv_number(v[i].value);
+        }
+    };
+    for (const auto& p : prog.positions) {
+        if (!listed(p.number)) continue;
+        for (const auto& g : p.groups) {
+            const bool cart = g.representation == fanuc::Representation::Cartesian;
+            out << p.number << "," << (p.comment ? csv_text(*p.comment) : std::string()) << "," << g.group << ","
+                << (cart ? "cartesian" : "joint") << "," << (g.taught ? "yes" : "no") << ","
+                << (g.uframe ? std::to_string(*g.uframe) : "F") << "," << (g.utool ? std::to_string(*g.utool) : "F")
+                << "," << (cart && g.has_config ? csv_text(g.config_text) : std::string());
+            const double v[6] = {g.xyzwpr.x, g.xyzwpr.y, g.xyzwpr.z, g.xyzwpr.w, g.xyzwpr.p, g.xyzwpr.r};
+            for (std::size_t i = 0; i < 6; ++i) {
+                out << ",";
+                if (cart && !g.untaught_xyzwpr[i]) out << csv_number(v[i]);
+            }
+            axes(cart ? std::vector<fanuc::AxisValue>{} : g.joints, 9);
+            axes(g.extended_axes, 3);
+            out << "\n";
+        }
+    }
+}
 
 std::string frame_text(const fanuc::ActiveFrame& f) {
     switch (f.state) {
@@ -297,6 +331,11 @@ void run_info(const InfoOptions& o) {
     const fanuc::ProgramSummary summary = fanuc::summarize(prog);
     const std::vector<int> group_numbers = program_groups(prog);
     const std::vector<GroupInfo> groups = group_infos(prog, summary, group_numbers);
+    if (o.csv) {
+        progress.done();
+        print_points_csv(prog, listed);
+        return;
+    }
     if (o.json) {
         const json document = info_json(o, prog, summary, groups, group_numbers, listed);
         progress.done();
@@ -489,7 +528,18 @@ void add_ls_info_command(CLI::App& ls, Action& action) {
         ->type_name("LIST");
     s->add_flag("--brief", o->brief, "Summary only (no motion and point lists)");
     s->add_flag("--json", o->json, "Print JSON instead of text");
-    s->callback([&action, o] { action = [o] { run_info(*o); }; });
+    s->add_flag("--csv", o->csv,
+                "Print the points (those of --points) as CSV: point,comment,group,representation,taught,uf,ut,config,"
+                "x,y,z,w,p,r,j1..j9,e1..e3, the values as read in full precision");
+    s->footer(
+        "Example: cellframe ls info PICK.LS\n"
+        "Example: cellframe ls info PICK.LS --points 1-20 --csv > points.csv");
+    s->callback([&action, o] {
+        action = [o] {
+            refuse_csv_with_json(o->csv, o->json);
+            run_info(*o);
+        };
+    });
 }
 
 }  // namespace cellframe::cli

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "robot_model.hpp"
 
@@ -40,6 +41,7 @@ struct KinematicsOptions {
     std::string config;  ///< ik --config
     std::string near;    ///< ik --near J1,...,J6
     bool json = false;
+    bool csv = false;  ///< ik --csv: the solutions as a table
 };
 
 void add_frame_options(CLI::App* s, KinematicsOptions& o) {
@@ -226,7 +228,22 @@ void run_fk(const KinematicsOptions& o) {
 
 // ---- ik -----------------------------------------------------------------------------------------
 
+/// `ik --csv`: one row per solution, config,j1..j6 (deg),within_limits,limit_problem,wrist_deg,
+/// shoulder_mm,elbow_deg (the singularity distances), numbers in full precision.
+void print_solutions_csv(const Robot& robot, const std::vector<IkSolution>& chosen) {
+    std::cout << "config,j1,j2,j3,j4,j5,j6,within_limits,limit_problem,wrist_deg,shoulder_mm,elbow_deg\n";
+    for (const IkSolution& s : chosen) {
+        const SingularityDistances d = robot.singularity_distances(s.joints_deg);
+        std::cout << csv_text(s.config.to_string());
+        for (double q : s.joints_deg) std::cout << "," << csv_number(q);
+        std::cout << "," << (s.within_limits ? "yes" : "no") << "," << csv_text(limit_problem(robot, s.joints_deg))
+                  << "," << csv_number(d.wrist_deg) << "," << csv_number(d.shoulder_mm) << ","
+                  << csv_number(d.elbow_deg) << "\n";
+    }
+}
+
 void run_ik(const KinematicsOptions& o) {
+    refuse_csv_with_json(o.csv, o.json);
     const Robot robot = load_robot(o.robot);
     const Frames f = frames_of(o);
     const std::vector<double> v = trailing_values(*o.sub, "ik", "the pose");
@@ -268,6 +285,10 @@ void run_ik(const KinematicsOptions& o) {
         if (all.empty()) (void)robot.solve_nearest(base_T_flange, Joints{});  // throws Unreachable with the reach
         chosen.assign(all.begin(), all.end());
         how = message("every solution (", chosen.size(), "), turn numbers 0");
+    }
+    if (o.csv) {
+        print_solutions_csv(robot, chosen);
+        return;
     }
     if (o.json) {
         json list = json::array();
@@ -348,11 +369,15 @@ void add_robot_commands(CLI::App& app, Action& action) {
         ->type_name("'N U T, 0, 0, 0'");
     i->add_option("--near", ik->near, "Only the solution within the limits nearest these joints (the shortest move)")
         ->type_name("J1,...,J6");
+    i->add_flag("--csv", ik->csv,
+                "Print the solutions as CSV: config,j1..j6,within_limits,limit_problem,wrist_deg,shoulder_mm,elbow_deg "
+                "(full precision)");
     i->footer(
         "POSE: X,Y,Z,W,P,R (mm, deg) of the tool in the user frame, after the options.\n"
         "Without --config or --near: every solution (up to 8, turn numbers 0) with its CONFIG, limits and\n"
         "singularity distances. Exit 2 when the pose is out of reach, or the chosen solution is beyond a limit.\n"
-        "Example: cellframe ik --robot lrmate200id --config 'N U T, 0, 0, 0' 400,100,300,180,0,0");
+        "Example: cellframe ik --robot lrmate200id --config 'N U T, 0, 0, 0' 400,100,300,180,0,0\n"
+        "Example: cellframe ik --robot lrmate200id --csv 400,100,300,180,0,0 > solutions.csv");
     i->callback([&action, ik] { action = [ik] { run_ik(*ik); }; });
 }
 

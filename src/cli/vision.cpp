@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "ls_common.hpp"
 
@@ -477,7 +478,19 @@ struct VisionGridOptions {
     std::string dots, touches, ufcal;
     std::vector<std::string> finds;  ///< u,v,angle of patterns found in the image
     bool json = false;
+    bool csv = false;  ///< --csv: the dots with their residuals as a table
 };
+
+/// `vision grid --csv`: one row per dot, name,u,v,vx,vy,residual_mm,residual_px (full precision).
+void print_grid_csv(const std::vector<GridDot>& dots, const std::vector<std::string>& names,
+                    const std::vector<double>& residual_mm, const std::vector<double>& residual_px) {
+    std::cout << "name,u,v,vx,vy,residual_mm,residual_px\n";
+    for (std::size_t i = 0; i < dots.size(); ++i) {
+        std::cout << csv_text(names[i]) << "," << csv_number(dots[i].pixel.x()) << "," << csv_number(dots[i].pixel.y())
+                  << "," << csv_number(dots[i].vis_p.x()) << "," << csv_number(dots[i].vis_p.y()) << ","
+                  << csv_number(residual_mm[i]) << "," << csv_number(residual_px[i]) << "\n";
+    }
+}
 
 /// The inputs and what the library made of them.
 struct GridResult {
@@ -667,7 +680,12 @@ void print_grid(const GridResult& r, const VisionGridOptions& o) {
 }
 
 void run_vision_grid(const VisionGridOptions& o) {
+    refuse_csv_with_json(o.csv, o.json);
     const GridResult r = compute_grid(o);
+    if (o.csv) {
+        print_grid_csv(r.dots, r.dot_names, r.cal.residual_mm, r.residual_px);
+        return;
+    }
     if (o.json) {
         print_json(grid_json(r, o));
     } else {
@@ -701,6 +719,8 @@ void add_vision_grid(CLI::App& vision, Action& action) {
                   "lies from it (ufcal_T_vis)")
         ->type_name("X,Y,Z,W,P,R");
     s->add_flag("--json", o->json, "Print JSON (full double precision)");
+    s->add_flag("--csv", o->csv,
+                "Print the dots with their residuals as CSV: name,u,v,vx,vy,residual_mm,residual_px (full precision)");
     s->footer(
         "Lengths mm, angles deg. Lens distortion is not modelled: it shows in the residuals. Exit 2 when the library "
         "refuses the dots (fewer than 4, on a line, duplicates); docs/cli.md, \"Vision grid calibration\".\n"
