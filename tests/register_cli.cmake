@@ -15,7 +15,7 @@ if(TARGET cellframe_cli)
   set(help_cases
     "cellframe=-=ls|convert|teach|robot|fk|ik|vision|calibrate|cell|workcell|help|Exit codes: 0 done, 1 usage error, 2 input error"
     "ls=ls=info|shift|tool-shift|transfer"
-    "ls_info=ls|info=FILE|--json|--points|--brief"
+    "ls_info=ls|info=FILE|--json|--points|--brief|--csv|Example: cellframe ls info"
     "ls_shift=ls|shift=--offset|--old-frame|--new-frame|--inverse|--uframe|--points|--in-place|--dry-run|--force|byte for byte"
     "ls_tool_shift=ls|tool-shift=--old-tool|--new-tool|keeps the OLD values|NEW tool's|tip reaches exactly where the old tool's"
     "ls_transfer=ls|transfer=--fixture-a|--fixture-b|--points-a|--points-b|--uframe-a|--tool-b|Eq. 22-24|name,fx,fy,fz,mx,my,mz|--calibration-a|--calibration-b|Example: cellframe ls transfer"
@@ -26,7 +26,7 @@ if(TARGET cellframe_cli)
     "robot=robot=list|show"
     "robot_show=robot|show=NAME|--json|Example"
     "fk=fk=--robot|--utool|--uframe|--json|Example: cellframe fk"
-    "ik=ik=--robot|--config|--near|--utool|--uframe|Example: cellframe ik")
+    "ik=ik=--robot|--config|--near|--utool|--uframe|--csv|Example: cellframe ik")
   foreach(case IN LISTS help_cases)
     string(REPLACE "=" ";" parts "${case}")
     list(GET parts 0 name)
@@ -50,7 +50,7 @@ if(TARGET cellframe_cli)
   # grid calibration against simulated cameras, and the help of `vision grid`
   cellframe_add_cli_test(vision_grid vision_grid.cmake)
   cellframe_add_cli_test(help_vision_grid help.cmake "-DWORDS=vision|grid"
-                         "-DEXPECT=DOTS|--find|--touches|--ufcal|--json|u,v,vx,vy|Example: cellframe vision grid")
+                         "-DEXPECT=DOTS|--find|--touches|--ufcal|--json|--csv|u,v,vx,vy|Example: cellframe vision grid")
   # where the editing commands write: links, devices, read-only and hard-linked files, races
   cellframe_add_cli_test(ls_write_safety ls_write_safety.cmake)
   # terminal safety and input limits (issue 13)
@@ -73,7 +73,14 @@ if(TARGET cellframe_cli)
   find_package(Python3 COMPONENTS Interpreter QUIET)
   if(Python3_Interpreter_FOUND)
     cellframe_add_cli_test(ls_transfer_robot ls_transfer_robot.cmake -DPYTHON=${Python3_EXECUTABLE})
+    # every command's --json has exactly the top-level keys of docs/cli.md "JSON results"
+    add_test(NAME cli_json_schema
+             COMMAND ${Python3_EXECUTABLE} ${CELLFRAME_CLI_TEST_DIR}/json_schema.py $<TARGET_FILE:cellframe_cli>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/json_schema)
+    set_tests_properties(cli_json_schema PROPERTIES LABELS cli TIMEOUT 300)
   endif()
+  # --csv output of ls info, ik, vision grid
+  cellframe_add_cli_test(csv_out csv_out.cmake)
   # cell align and workcell against simulated truth, and their help
   cellframe_add_cli_test(cell cell.cmake)
   cellframe_add_cli_test(help_cell_align help.cmake "-DWORDS=cell|align"
