@@ -13,8 +13,8 @@ namespace cellframe::cli {
 
 std::string csv_text(std::string_view s) {
     const std::string p = printable(s);
-    const bool quote = p.find_first_of(",\"\r\n") != std::string::npos ||
-                       (!p.empty() && (p.front() == ' ' || p.back() == ' '));
+    const bool quote =
+        p.find_first_of(",\"\r\n") != std::string::npos || (!p.empty() && (p.front() == ' ' || p.back() == ' '));
     if (!quote) return p;
     std::string out = "\"";
     for (char c : p) {

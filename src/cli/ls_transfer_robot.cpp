@@ -170,8 +170,8 @@ json visit_json(const Visit& v, const fanuc::Program& prog) {
 
 }  // namespace
 
-void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput& in,
-                             const std::filesystem::path& out, const OutputOptions& o) {
+void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput& in, const std::filesystem::path& out,
+                             const OutputOptions& o) {
     const Robot robot = transfer_robot(in);
     const CalibratedRobot a{robot, read_calibration(in.calibration_a, robot, "--calibration-a")};
     const CalibratedRobot b{robot, read_calibration(in.calibration_b, robot, "--calibration-b")};
@@ -236,9 +236,9 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
             std::copy(jp.joints.begin(), jp.joints.end(), q.begin());
             try {
                 const std::array<double, 6> qs[1] = {q};
-                const CompensatedPoint c = cellframe::transfer_joints_to_robot(
-                                               a, b, qs, baseB_T_baseA, in.frames_a.utool(ut), tool_b_of(ut))
-                                               .front();
+                const CompensatedPoint c =
+                    cellframe::transfer_joints_to_robot(a, b, qs, baseB_T_baseA, in.frames_a.utool(ut), tool_b_of(ut))
+                        .front();
                 if (!c.within_limits) {
                     v.status = EditStatus::JointLimit;
                     v.reason = "robot B's joints " + joints_text(c.joints_deg) + " are beyond its joint limits";
@@ -351,8 +351,7 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
         for (const Visit& v : visits) {
             std::cout << "  " << pad(point_name(prog, v.point), 18) << " GP" << v.group << "  ";
             if (v.result) {
-                std::cout << joints_text(v.result->joints_deg) << "  CONFIG '" << v.result->config.to_string()
-                          << "'\n";
+                std::cout << joints_text(v.result->joints_deg) << "  CONFIG '" << v.result->config.to_string() << "'\n";
             } else {
                 std::cout << "left as is (" << fanuc::to_string(v.status) << "): " << printable(v.reason) << "\n";
             }

@@ -21,14 +21,14 @@ namespace cellframe::cli {
 
 /// What `ls transfer` hands to the robot-to-robot transfer.
 struct CalibratedTransferInput {
-    std::string file;                                  ///< the program of robot A (read already)
-    std::string calibration_a, calibration_b;          ///< --calibration-a, --calibration-b
-    std::string robot;                                 ///< --robot, or empty: the preset the files name
-    FrameTable frames_a;                               ///< --uframe-a, --tool-a
-    std::set<int> utools_given;                        ///< UT numbers given with --tool-a
-    std::vector<RobotTool> tools_b;                    ///< --tool-b
-    Alignment alignment;                               ///< base_B_T_base_A and how it was found
-    fanuc::PointSelection selection;                   ///< group 1 unless --group
+    std::string file;                          ///< the program of robot A (read already)
+    std::string calibration_a, calibration_b;  ///< --calibration-a, --calibration-b
+    std::string robot;                         ///< --robot, or empty: the preset the files name
+    FrameTable frames_a;                       ///< --uframe-a, --tool-a
+    std::set<int> utools_given;                ///< UT numbers given with --tool-a
+    std::vector<RobotTool> tools_b;            ///< --tool-b
+    Alignment alignment;                       ///< base_B_T_base_A and how it was found
+    fanuc::PointSelection selection;           ///< group 1 unless --group
     bool skip_unsolved = false, json = false, brief = false;
 };
 

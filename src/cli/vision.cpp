@@ -151,7 +151,8 @@ struct VisionResult {
     std::string frame;         ///< where the offset applies, in words
     std::string frame_key;     ///< "ufcal", "offset_frame" or "tool"
     bool tool_offset = false;  ///< P' = P·O (gripper) instead of P' = O·P
-    std::optional<PixelFind> reference_px, found_px;  ///< the finds in the image (--calibration)
+    /// The finds in the image (--calibration).
+    std::optional<PixelFind> reference_px, found_px;
 };
 
 /// The grid calibration `vision grid --json` printed (--calibration FILE): its vis_H_pixel and
@@ -400,7 +401,8 @@ void print_result(const VisionResult& r, const VisionOffsetOptions& o) {
     std::cout << "Vision offset, " << mode_title(r.mode) << "\n";
     if (r.reference_px) {
         auto px = [](const PixelFind& f) {
-            return message("u ", format_number(f.u), "  v ", format_number(f.v), "  angle ", format_number(f.angle_deg));
+            return message("u ", format_number(f.u), "  v ", format_number(f.v), "  angle ",
+                           format_number(f.angle_deg));
         };
         std::cout << "  finds in the image through the grid calibration " << printable(o.grid) << ": reference "
                   << px(*r.reference_px);
