@@ -69,19 +69,35 @@ endif()
 # site-packages under the install prefix (docs/python.md).
 set(CELLFRAME_PYTHON_BUILT OFF)
 if(CELLFRAME_BUILD_PYTHON)
+  # Debian's interpreter (/usr/bin/python3, with python3-numpy, -scipy and -pytest) unless
+  # -DPython3_EXECUTABLE=... names another: a pyenv or virtualenv python earlier in PATH would
+  # otherwise be found first, and the module would not import into /usr/bin/python3.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
   find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
   find_package(pybind11 CONFIG QUIET)
   if(Python3_FOUND AND pybind11_FOUND)
     file(GLOB CELLFRAME_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cpp)
-    pybind11_add_module(cellframe_python MODULE ${CELLFRAME_PYTHON_SOURCES})
+    # NO_EXTRAS: no link-time optimisation and no strip. LTO of the pybind11 code took minutes of
+    # link time on two cores and gains nothing measurable: the vectorised loops (Pose @ N×3 and
+    # the batch functions) sit in one translation unit each, next to the library code they call.
+    pybind11_add_module(cellframe_python MODULE NO_EXTRAS ${CELLFRAME_PYTHON_SOURCES})
     set_target_properties(cellframe_python PROPERTIES OUTPUT_NAME cellframe
                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
     target_link_libraries(cellframe_python PRIVATE cellframe::cellframe cellframe_warnings)
+    # The type stubs next to the module, in the build tree as in the install (editors find them).
+    add_custom_command(TARGET cellframe_python POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/src/python/cellframe.pyi
+                               ${CMAKE_CURRENT_BINARY_DIR}/python/cellframe.pyi
+                       VERBATIM)
     set(CELLFRAME_PYTHON_BUILT ON)
   else()
-    message(STATUS "cellframe: the Python module is not built: pybind11 (Debian pybind11-dev) or the Python "
-                   "development files (python3-dev) were not found")
+    set(CELLFRAME_PYTHON_MISSING "pybind11 (Debian pybind11-dev) or the Python development files (python3-dev) were not found")
+    message(STATUS "cellframe: the Python module is not built: ${CELLFRAME_PYTHON_MISSING}")
   endif()
+else()
+  set(CELLFRAME_PYTHON_MISSING "CELLFRAME_BUILD_PYTHON is OFF")
 endif()
 
 # ---- examples, tests, benchmarks -----------------------------------------------------------------
@@ -119,6 +135,7 @@ if(CELLFRAME_INSTALL)
     set(CELLFRAME_PYTHON_INSTALL_DIR "${CELLFRAME_PYTHON_SITEARCH}" CACHE STRING
         "Where cmake --install puts the Python module, relative to the prefix")
     install(TARGETS cellframe_python LIBRARY DESTINATION ${CELLFRAME_PYTHON_INSTALL_DIR})
+    install(FILES src/python/cellframe.pyi DESTINATION ${CELLFRAME_PYTHON_INSTALL_DIR})
   endif()
   if(TARGET cellframe_cli)
     install(TARGETS cellframe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

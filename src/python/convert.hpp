@@ -10,9 +10,12 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace cellframe::python {
 
@@ -80,6 +83,140 @@ inline Eigen::Matrix4d matrix4(const py::handle& obj, const char* what) {
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) M(r, c) = a.data()[4 * r + c];
     return M;
+}
+
+/// A 3×3 matrix from an array of shape (3, 3), finite.
+inline Eigen::Matrix3d matrix3(const py::handle& obj, const char* what) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) {
+        throw Error(ErrorCode::SizeMismatch,
+                    std::string(what) + ": expected a 3x3 rotation matrix, found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    Eigen::Matrix3d M;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) M(r, c) = a.data()[3 * r + c];
+    return M;
+}
+
+/// N values from a sequence or array of shape (n,), finite: the values as a std::array.
+template <std::size_t N>
+std::array<double, N> vector_n(const py::handle& obj, const char* what, const char* help) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(N)) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected " + std::to_string(N) + " values (" +
+                                                 help + "), found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    std::array<double, N> v{};
+    for (std::size_t i = 0; i < N; ++i) v[i] = a.data()[i];
+    return v;
+}
+
+/// Any number of values from a sequence or 1-D array, finite (joint values, extended axes).
+inline std::vector<double> vector_any(const py::handle& obj, const char* what) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 1) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected a 1-D list of numbers, found shape " +
+                                                 shape_text(a));
+    }
+    require_finite(a, what);
+    return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+/// A stack of N items of shape `item` (e.g. {3} for points, {6} for joints, {4, 4} for matrices):
+/// an array of shape (N, *item), or of shape item alone (one item, `single` true). Not checked for
+/// finite values: the caller checks what it reads (fused into its loop, or require_finite).
+struct Stack {
+    py::array_t<double, py::array::c_style> array;
+    py::ssize_t count = 0;
+    bool single = false;
+    [[nodiscard]] const double* item(py::ssize_t i, py::ssize_t item_size) const { return array.data() + i * item_size; }
+};
+
+/// The Stack of `obj`, refusing another shape with SizeMismatch ("points: expected shape (3,) or
+/// (N, 3) (x, y, z in mm), found (4, 2)").
+inline Stack stack_of(const py::handle& obj, std::initializer_list<py::ssize_t> item, const char* what,
+                      const char* help) {
+    Stack s;
+    s.array = as_float_array(obj, what);
+    const auto& a = s.array;
+    const auto k = static_cast<py::ssize_t>(item.size());
+    bool ok = a.ndim() == k || a.ndim() == k + 1;
+    const py::ssize_t lead = a.ndim() == k + 1 ? 1 : 0;
+    if (ok) {
+        py::ssize_t i = 0;
+        for (py::ssize_t d : item) ok = ok && a.shape(lead + i++) == d;
+    }
+    if (!ok) {
+        std::string shape = "(";
+        std::string stacked = "(N, ";
+        py::ssize_t i = 0;
+        for (py::ssize_t d : item) {
+            shape += (i ? ", " : "") + std::to_string(d);
+            stacked += (i ? ", " : "") + std::to_string(d);
+            ++i;
+        }
+        shape += k == 1 ? ",)" : ")";
+        stacked += ")";
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected shape " + shape + " or " + stacked + " (" +
+                                                 help + "), found shape " + shape_text(a));
+    }
+    s.single = lead == 0;
+    s.count = s.single ? 1 : a.shape(0);
+    return s;
+}
+
+/// Refuses NaN and infinities in item i of a stack (NonFinite naming the row).
+inline void require_finite_item(const Stack& s, py::ssize_t i, py::ssize_t item_size, const char* what) {
+    const double* d = s.item(i, item_size);
+    for (py::ssize_t j = 0; j < item_size; ++j) {
+        if (!std::isfinite(d[j])) {
+            throw Error(ErrorCode::NonFinite, std::string(what) + ": " +
+                                                  (s.single ? std::string("value ") : "row " + std::to_string(i) + ", value ") +
+                                                  std::to_string(j) + " is " +
+                                                  (std::isnan(d[j]) ? "NaN" : (d[j] > 0 ? "infinity" : "-infinity")) +
+                                                  "; every value must be a finite number");
+        }
+    }
+}
+
+/// A new float64 array of the given shape.
+inline py::array_t<double> new_array(std::vector<py::ssize_t> shape) { return py::array_t<double>(shape); }
+
+/// numpy copies of Eigen values.
+inline py::array_t<double> to_numpy(const Eigen::Matrix4d& M) {
+    py::array_t<double> a({4, 4});
+    double* d = a.mutable_data();
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) d[4 * r + c] = M(r, c);
+    return a;
+}
+inline py::array_t<double> to_numpy(const Eigen::Matrix3d& M) {
+    py::array_t<double> a({3, 3});
+    double* d = a.mutable_data();
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) d[3 * r + c] = M(r, c);
+    return a;
+}
+inline py::array_t<double> to_numpy(const Eigen::Vector3d& p) {
+    py::array_t<double> a(3);
+    double* d = a.mutable_data();
+    for (int i = 0; i < 3; ++i) d[i] = p(i);
+    return a;
+}
+template <std::size_t N>
+py::array_t<double> to_numpy(const std::array<double, N>& v) {
+    py::array_t<double> a(static_cast<py::ssize_t>(N));
+    double* d = a.mutable_data();
+    for (std::size_t i = 0; i < N; ++i) d[i] = v[i];
+    return a;
+}
+inline py::array_t<double> to_numpy(const std::vector<double>& v) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    double* d = a.mutable_data();
+    for (std::size_t i = 0; i < v.size(); ++i) d[i] = v[i];
+    return a;
 }
 
 }  // namespace cellframe::python

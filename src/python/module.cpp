@@ -11,4 +11,5 @@ PYBIND11_MODULE(cellframe, m) {
     cellframe::python::bind_pose(m);
     cellframe::python::bind_core(m);
     cellframe::python::bind_apps(m);
+    cellframe::python::bind_core_late(m);
 }
