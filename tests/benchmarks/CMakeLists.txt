@@ -41,3 +41,15 @@ if(Python3_Interpreter_FOUND AND TARGET cellframe_cli)
     USES_TERMINAL
     VERBATIM)
 endif()
+
+# Throughput of the vectorised Python API against the C++ loop (docs/performance.md, "Python"):
+# a script, not a test. Run with cmake --build build --target bench_python.
+if(TARGET cellframe_python)
+  add_custom_target(bench_python
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py
+    DEPENDS cellframe_python
+    COMMENT "Pose @ N×3 points from Python against the C++ loop; the batch functions against Python loops"
+    USES_TERMINAL
+    VERBATIM)
+endif()
