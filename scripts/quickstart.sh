@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 # Debian 12 packages cellframe needs to build, test and benchmark.
 packages=(g++ cmake make pkg-config ccache libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev liborocos-kdl-dev python3)
+          libcli11-dev nlohmann-json3-dev liborocos-kdl-dev python3 pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)
 # CI's extra tools: clang and its runtime for the fuzzer, clang-format for the layout check.
 if [[ "${CELLFRAME_FUZZ_DEPS:-0}" == 1 ]]; then packages+=(clang libclang-rt-14-dev clang-format); fi
 
@@ -30,6 +30,19 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
 cmake --build build -j"$(nproc)" --target walkthrough cellframe_cli
 ./build/examples/walkthrough
+# The Python module (docs/python.md), when CMake found pybind11 and the Python headers.
+if cmake --build build --target help | grep -q 'cellframe_python'; then
+  cmake --build build -j"$(nproc)" --target cellframe_python
+  python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)
+  echo
+  echo "quickstart: the Python module is built: $PWD/build/python (PYTHONPATH=build/python $python, or"
+  echo "quickstart: cmake --install build puts it in the interpreter's site-packages):"
+  PYTHONPATH=build/python "$python" -c "import cellframe; print(cellframe.Pose.from_xyzwpr(550,0,300,180,0,90))"
+else
+  echo
+  echo "quickstart: the Python module is NOT built: CMake did not find pybind11 (pybind11-dev) or the Python"
+  echo "quickstart: development files (python3-dev) for its interpreter; see the configure output above."
+fi
 if [[ -x build/cellframe ]]; then
   echo
   echo "quickstart: the command-line tool is built: $PWD/build/cellframe (cmake --install build puts it in"

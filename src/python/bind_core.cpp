@@ -28,8 +28,9 @@ namespace {
 /// equality, pickling, and the pair from_<vendor>(v) / to_<vendor>(T).
 template <typename V, std::size_t N>
 void bind_vendor(py::module_& m, const char* cls, const char* doc, const std::array<const char*, N>& names,
-                 const std::array<double V::*, N>& fields, const std::array<const char*, N>& units, Pose (*from)(const V&), V (*to)(const Pose&),
-                 const char* from_name, const char* from_doc, const char* to_name, const char* to_doc) {
+                 const std::array<double V::*, N>& fields, const std::array<const char*, N>& units,
+                 Pose (*from)(const V&), V (*to)(const Pose&), const char* from_name, const char* from_doc,
+                 const char* to_name, const char* to_doc) {
     py::class_<V> c(m, cls, doc);
     c.def(py::init([names, fields](const py::args& args, const py::kwargs& kwargs) {
               V v{};
@@ -69,7 +70,8 @@ void bind_vendor(py::module_& m, const char* cls, const char* doc, const std::ar
     c.def(py::self == py::self);
     c.def("__repr__", [cls, names, fields](const V& v) {
         std::string s = std::string(cls) + "(";
-        for (std::size_t i = 0; i < N; ++i) s += (i ? ", " : "") + std::string(names[i]) + "=" + format_number(v.*fields[i], 6);
+        for (std::size_t i = 0; i < N; ++i)
+            s += (i ? ", " : "") + std::string(names[i]) + "=" + format_number(v.*fields[i], 6);
         return s + ")";
     });
     c.def(py::pickle(
@@ -302,12 +304,14 @@ void bind_core(py::module_& m) {
             bool any = false;
             for (int i = 1; i <= max_uframe; ++i) {
                 if (t.uframe(i).is_near(Pose(), 0.0, 0.0)) continue;
-                s += std::string(any ? ", " : "") + "UF" + std::to_string(i) + "=[" + format_xyzwpr(t.uframe(i).xyzwpr()) + "]";
+                s += std::string(any ? ", " : "") + "UF" + std::to_string(i) + "=[" +
+                     format_xyzwpr(t.uframe(i).xyzwpr()) + "]";
                 any = true;
             }
             for (int k = 1; k <= max_utool; ++k) {
                 if (t.utool(k).is_near(Pose(), 0.0, 0.0)) continue;
-                s += std::string(any ? ", " : "") + "UT" + std::to_string(k) + "=[" + format_xyzwpr(t.utool(k).xyzwpr()) + "]";
+                s += std::string(any ? ", " : "") + "UT" + std::to_string(k) + "=[" +
+                     format_xyzwpr(t.utool(k).xyzwpr()) + "]";
                 any = true;
             }
             return s + ")";
@@ -321,10 +325,11 @@ void bind_core(py::module_& m) {
           py::arg("config") = Config(),
           "The robot point recorded with the flange at base_T_flange while UF[uframe] and UT[utool] are active "
           "(Eq. 12): uf_T_tool = (base_T_uf)⁻¹ · base_T_flange · flange_T_tool.");
-    m.def("reexpress", &reexpress, py::arg("point"), py::arg("new_uframe"), py::arg("new_utool"), py::arg("frames"),
-          "The same robot pose expressed with another UF/UT pair (Eq. 6 and 12): the flange stays, the numbers change.");
-    m.def("lpos", &lpos, py::arg("base_T_flange"), py::arg("active_uframe"), py::arg("active_utool"),
-          py::arg("frames"), py::arg("config") = Config(),
+    m.def(
+        "reexpress", &reexpress, py::arg("point"), py::arg("new_uframe"), py::arg("new_utool"), py::arg("frames"),
+        "The same robot pose expressed with another UF/UT pair (Eq. 6 and 12): the flange stays, the numbers change.");
+    m.def("lpos", &lpos, py::arg("base_T_flange"), py::arg("active_uframe"), py::arg("active_utool"), py::arg("frames"),
+          py::arg("config") = Config(),
           "PR[x] = LPOS: the current position in the active UF/UT as a Cartesian register.");
 
     bind_core_kinematics(m);
@@ -343,14 +348,14 @@ void bind_core_late(py::module_& m) {
             .value("ExactFit", WarningKind::ExactFit)
             .value("NotExcited", WarningKind::NotExcited)
             .value("BeyondLimits", WarningKind::BeyondLimits);
-        py::class_<Warning>(m, "Warning",
-                            "A non-fatal finding, as data: its kind and a sentence saying what was found, the limit and "
-                            "what to do.")
+        py::class_<Warning>(
+            m, "Warning",
+            "A non-fatal finding, as data: its kind and a sentence saying what was found, the limit and "
+            "what to do.")
             .def_readonly("kind", &Warning::kind)
             .def_readonly("message", &Warning::message)
-            .def("__repr__", [](const Warning& w) {
-                return "Warning(" + std::string(to_string(w.kind)) + ": " + w.message + ")";
-            });
+            .def("__repr__",
+                 [](const Warning& w) { return "Warning(" + std::string(to_string(w.kind)) + ": " + w.message + ")"; });
     }
 
     bind_core_ls_late(m);

@@ -51,8 +51,7 @@ Robot robot_preset(const std::string& name) {
     for (const auto& p : presets) {
         if (name == p.name) return p.make();
     }
-    throw Error(ErrorCode::NotFound,
-                "robot preset '" + name + "' does not exist: the presets are " + preset_names());
+    throw Error(ErrorCode::NotFound, "robot preset '" + name + "' does not exist: the presets are " + preset_names());
 }
 
 /// An N×4×4 array (or one 4×4) of rigid matrices as poses, each checked (the error names the row).
@@ -136,9 +135,9 @@ py::object forward_any(const Robot& robot, const py::handle& joints, const std::
 
 /// Every IK solution of N poses as arrays (no NaN: unused slots are zero and flagged by `count`).
 struct IkBatch {
-    py::array_t<double> joints;            // (N, 8, 6)
-    py::array_t<std::int64_t> count;       // (N,)
-    py::array_t<bool> within_limits;       // (N, 8)
+    py::array_t<double> joints;       // (N, 8, 6)
+    py::array_t<std::int64_t> count;  // (N,)
+    py::array_t<bool> within_limits;  // (N, 8)
     std::vector<std::vector<Config>> configs;
 };
 
@@ -214,7 +213,8 @@ void bind_core_kinematics(py::module_& m) {
         .def(py::init<>())
         .def_readwrite("turn_joints", &ConfigConvention::turn_joints)
         .def_readwrite("flip_when_j5_positive", &ConfigConvention::flip_when_j5_positive);
-    py::class_<RobotModel>(m, "RobotModel", "Everything that defines a robot arm; checked when a Robot is made from it.")
+    py::class_<RobotModel>(m, "RobotModel",
+                           "Everything that defines a robot arm; checked when a Robot is made from it.")
         .def(py::init<>())
         .def_readwrite("name", &RobotModel::name)
         .def_readwrite("geometry", &RobotModel::geometry)
@@ -234,8 +234,8 @@ void bind_core_kinematics(py::module_& m) {
         .def_readonly("config", &IkSolution::config)
         .def_readonly("within_limits", &IkSolution::within_limits)
         .def("__repr__", [](const IkSolution& s) {
-            return "IkSolution(" + joints_text(s.joints_deg) + ", '" + s.config.to_string() + "', within_limits=" +
-                   (s.within_limits ? "True" : "False") + ")";
+            return "IkSolution(" + joints_text(s.joints_deg) + ", '" + s.config.to_string() +
+                   "', within_limits=" + (s.within_limits ? "True" : "False") + ")";
         });
     py::class_<SingularityDistances>(m, "SingularityDistances", "Distances of a joint set to the three singularities.")
         .def_readonly("wrist_deg", &SingularityDistances::wrist_deg, "|J5| to the nearest of 0/180 deg")
@@ -247,17 +247,20 @@ void bind_core_kinematics(py::module_& m) {
                    ")";
         });
     py::class_<SingularityThresholds>(m, "SingularityThresholds", "Thresholds for 'too near a singularity'.")
-        .def(py::init([](double w, double s, double e) { return SingularityThresholds{w, s, e}; }),
+        .def(py::init([](double w, double s, double e) {
+                 return SingularityThresholds{w, s, e};
+             }),
              py::arg("wrist_deg") = tol::wrist_singularity_deg, py::arg("shoulder_mm") = tol::shoulder_singularity_mm,
              py::arg("elbow_deg") = tol::elbow_singularity_deg)
         .def_readwrite("wrist_deg", &SingularityThresholds::wrist_deg)
         .def_readwrite("shoulder_mm", &SingularityThresholds::shoulder_mm)
         .def_readwrite("elbow_deg", &SingularityThresholds::elbow_deg);
 
-    py::class_<IkBatch>(m, "IkBatch",
-                        "Every inverse-kinematics solution of N poses as arrays: joints (N, 8, 6) deg, count (N,) "
-                        "solutions per pose, within_limits (N, 8); rows beyond count[i] are zero (never NaN). configs[i] "
-                        "lists the CONFIG of each solution of pose i.")
+    py::class_<IkBatch>(
+        m, "IkBatch",
+        "Every inverse-kinematics solution of N poses as arrays: joints (N, 8, 6) deg, count (N,) "
+        "solutions per pose, within_limits (N, 8); rows beyond count[i] are zero (never NaN). configs[i] "
+        "lists the CONFIG of each solution of pose i.")
         .def_readonly("joints", &IkBatch::joints)
         .def_readonly("count", &IkBatch::count)
         .def_readonly("within_limits", &IkBatch::within_limits)
@@ -265,9 +268,10 @@ void bind_core_kinematics(py::module_& m) {
         .def("__len__", [](const IkBatch& b) { return b.configs.size(); });
 
     // ---- Robot --------------------------------------------------------------------------------
-    py::class_<Robot>(m, "Robot",
-                      "A 6-axis arm with a spherical wrist in the OPW parameterisation, in the controller's conventions "
-                      "(joint values as shown, degrees; poses base_T_flange in the robot's base frame, mm). Immutable.")
+    py::class_<Robot>(
+        m, "Robot",
+        "A 6-axis arm with a spherical wrist in the OPW parameterisation, in the controller's conventions "
+        "(joint values as shown, degrees; poses base_T_flange in the robot's base frame, mm). Immutable.")
         .def(py::init<RobotModel>(), py::arg("model"),
              "Makes a robot from its model. Raises NonFinite, OutOfRange, InvalidArgument for a degenerate model.")
         .def_static("preset", &robot_preset, py::arg("name"),
@@ -286,13 +290,16 @@ void bind_core_kinematics(py::module_& m) {
         .def_property_readonly("name", &Robot::name)
         .def(
             "forward",
-            [](const Robot& r, const py::handle& q, const std::optional<Pose>& tool) { return forward_any(r, q, tool); },
+            [](const Robot& r, const py::handle& q, const std::optional<Pose>& tool) {
+                return forward_any(r, q, tool);
+            },
             py::arg("joints"), py::arg("flange_T_tool") = py::none(),
             "Forward kinematics (Eq. 4): base_T_flange (or base_T_tool with flange_T_tool) of joints (6,) deg as a "
             "Pose; of N joint sets (N, 6) as an (N, 4, 4) array (the loop in C++; an error names the row). Limits "
             "are not checked (check_limits).")
         .def(
-            "wrist_center", [](const Robot& r, const py::handle& q) { return to_numpy(r.wrist_center(joints_of(q, "joints"))); },
+            "wrist_center",
+            [](const Robot& r, const py::handle& q) { return to_numpy(r.wrist_center(joints_of(q, "joints"))); },
             py::arg("joints"), "The wrist centre in the base frame, mm (numpy (3,)).")
         .def(
             "inverse",
@@ -317,8 +324,9 @@ void bind_core_kinematics(py::module_& m) {
                 const std::vector<Pose> T = poses_of(poses, "poses", single);
                 if (single) return to_numpy(r.solve(T[0], c));
                 std::vector<Joints> rows(T.size());
-                for_rows(static_cast<py::ssize_t>(T.size()), false, "poses",
-                         [&](py::ssize_t i) { rows[static_cast<std::size_t>(i)] = r.solve(T[static_cast<std::size_t>(i)], c); });
+                for_rows(static_cast<py::ssize_t>(T.size()), false, "poses", [&](py::ssize_t i) {
+                    rows[static_cast<std::size_t>(i)] = r.solve(T[static_cast<std::size_t>(i)], c);
+                });
                 return joints_rows(rows);
             },
             py::arg("base_T_flange"), py::arg("config"),
@@ -342,7 +350,8 @@ void bind_core_kinematics(py::module_& m) {
             "The solution within the limits nearest the seed (shortest joint move), an IkSolution. For N poses an "
             "(N, 6) array; with follow=True each pose is seeded with the previous solution (a path).")
         .def(
-            "within_limits", [](const Robot& r, const py::handle& q) { return r.within_limits(joints_of(q, "joints")); },
+            "within_limits",
+            [](const Robot& r, const py::handle& q) { return r.within_limits(joints_of(q, "joints")); },
             py::arg("joints"), "True when every joint lies within its limits.")
         .def(
             "check_limits", [](const Robot& r, const py::handle& q) { r.check_limits(joints_of(q, "joints")); },
@@ -357,7 +366,8 @@ void bind_core_kinematics(py::module_& m) {
                 r.check_singularity(joints_of(q, "joints"), t);
             },
             py::arg("joints"), py::arg("thresholds") = SingularityThresholds{},
-            "Raises Singular when nearer than the thresholds to a singularity (which one, the distance, the threshold).")
+            "Raises Singular when nearer than the thresholds to a singularity (which one, the distance, the "
+            "threshold).")
         .def(
             "model_angles_rad",
             [](const Robot& r, const py::handle& q) { return to_numpy(r.model_angles_rad(joints_of(q, "joints"))); },
@@ -388,8 +398,9 @@ void bind_core_kinematics(py::module_& m) {
             if (config) {
                 if (single) return to_numpy(r.solve(T[0], *config));
                 std::vector<Joints> rows(T.size());
-                for_rows(static_cast<py::ssize_t>(T.size()), false, "poses",
-                         [&](py::ssize_t i) { rows[static_cast<std::size_t>(i)] = r.solve(T[static_cast<std::size_t>(i)], *config); });
+                for_rows(static_cast<py::ssize_t>(T.size()), false, "poses", [&](py::ssize_t i) {
+                    rows[static_cast<std::size_t>(i)] = r.solve(T[static_cast<std::size_t>(i)], *config);
+                });
                 return joints_rows(rows);
             }
             if (single) return py::cast(to_list(r.inverse(T[0])));
@@ -424,7 +435,8 @@ void bind_core_kinematics(py::module_& m) {
             [](const DhChain& c, const py::handle& q) { return cellframe::forward(c, vector_any(q, "joints")); },
             py::arg("joints"), "Forward kinematics of the chain (joints in degrees, one per joint).")
         .def(
-            "link_frames", [](const DhChain& c, const py::handle& q) { return link_frames(c, vector_any(q, "joints")); },
+            "link_frames",
+            [](const DhChain& c, const py::handle& q) { return link_frames(c, vector_any(q, "joints")); },
             py::arg("joints"), "base_T_link_i for every joint, then base_T_flange (n + 1 poses).");
     m.def("dh_chain_of", &dh_chain_of, py::arg("robot"), py::arg("convention") = DhConvention::Modified,
           "The DH chain of a robot (same arm, same joint conventions, same base frame).");
@@ -496,8 +508,8 @@ void bind_core_kinematics(py::module_& m) {
         py::arg("robot"), py::arg("start_deg"), py::arg("segments"), "Plans a joint path through the segments.");
 
     py::class_<CartesianMoveOptions>(m, "CartesianMoveOptions", "Options of an L or C move.")
-        .def(py::init([](double speed, double rot_speed, double accel, double rot_accel, double dt,
-                         const Pose& tool, const SingularityThresholds& sing, bool check_speed) {
+        .def(py::init([](double speed, double rot_speed, double accel, double rot_accel, double dt, const Pose& tool,
+                         const SingularityThresholds& sing, bool check_speed) {
                  CartesianMoveOptions o;
                  o.speed_mm_s = speed;
                  o.rotation_speed_deg_s = rot_speed;
@@ -526,14 +538,17 @@ void bind_core_kinematics(py::module_& m) {
         .def_readonly("base_T_tool", &PathSample::base_T_tool)
         .def_property_readonly("q_deg", [](const PathSample& p) { return to_numpy(p.q_deg); });
     py::class_<MoveProblem>(m, "MoveProblem", "Where a Cartesian move fails: code, index, time, pose, message.")
-        .def_property_readonly("code", [](const MoveProblem& p) { return std::string(to_string(p.code)); },
-                               "'Unreachable', 'Singular' or 'JointLimit'.")
+        .def_property_readonly(
+            "code", [](const MoveProblem& p) { return std::string(to_string(p.code)); },
+            "'Unreachable', 'Singular' or 'JointLimit'.")
         .def_readonly("index", &MoveProblem::index)
         .def_readonly("t_s", &MoveProblem::t_s)
         .def_readonly("s", &MoveProblem::s)
         .def_readonly("base_T_tool", &MoveProblem::base_T_tool)
         .def_readonly("message", &MoveProblem::message)
-        .def("__repr__", [](const MoveProblem& p) { return "MoveProblem(" + std::string(to_string(p.code)) + ": " + p.message + ")"; });
+        .def("__repr__", [](const MoveProblem& p) {
+            return "MoveProblem(" + std::string(to_string(p.code)) + ": " + p.message + ")";
+        });
     py::class_<CartesianMove>(m, "CartesianMove",
                               "A checked Cartesian move: the samples up to the last good point and the first problem.")
         .def_readonly("samples", &CartesianMove::samples)

@@ -32,7 +32,8 @@ using namespace cellframe::fanuc;
 std::string bytes_of(const py::handle& text, const char* what) {
     if (py::isinstance<py::bytes>(text)) return text.cast<std::string>();
     if (py::isinstance<py::str>(text)) {
-        py::object b = py::reinterpret_steal<py::object>(PyUnicode_AsEncodedString(text.ptr(), "utf-8", "surrogateescape"));
+        py::object b =
+            py::reinterpret_steal<py::object>(PyUnicode_AsEncodedString(text.ptr(), "utf-8", "surrogateescape"));
         if (!b) throw py::error_already_set();
         return b.cast<std::string>();
     }
@@ -90,7 +91,8 @@ std::vector<RobotTool> robot_tools_of(const py::handle& obj) {
     std::vector<RobotTool> out;
     if (obj.is_none()) return out;
     if (py::isinstance<py::dict>(obj)) {
-        for (auto [k, v] : py::reinterpret_borrow<py::dict>(obj)) out.push_back({k.cast<int>(), pose_of(v, "robot_b_tools value")});
+        for (auto [k, v] : py::reinterpret_borrow<py::dict>(obj))
+            out.push_back({k.cast<int>(), pose_of(v, "robot_b_tools value")});
         return out;
     }
     for (const py::handle item : obj) {
@@ -142,8 +144,9 @@ std::string xyzwpr_opt(const std::optional<Xyzwpr>& v) { return v ? format_xyzwp
 
 void bind_core_ls(py::module_& parent) {
     py::module_ m = parent.def_submodule(
-        "fanuc", "FANUC ASCII teach-pendant programs (.LS): a lossless reader and writer and the edits of the "
-                 "`cellframe ls` commands (fanuc/ls.hpp, fanuc/ls_edit.hpp, fanuc/ls_representation.hpp).");
+        "fanuc",
+        "FANUC ASCII teach-pendant programs (.LS): a lossless reader and writer and the edits of the "
+        "`cellframe ls` commands (fanuc/ls.hpp, fanuc/ls_edit.hpp, fanuc/ls_representation.hpp).");
 
     // ---- the program model ----------------------------------------------------------------------
     py::enum_<Representation>(m, "Representation")
@@ -177,7 +180,8 @@ void bind_core_ls(py::module_& parent) {
         .def_property_readonly(
             "extended_axes", [](const PositionGroup& g) { return axis_values(g.extended_axes); }, "E1..E3 as a list")
         .def_property_readonly(
-            "pose", [](const PositionGroup& g) { return Pose::from_xyzwpr(g.xyzwpr); }, "uf_T_tool as a Pose (Cartesian)")
+            "pose", [](const PositionGroup& g) { return Pose::from_xyzwpr(g.xyzwpr); },
+            "uf_T_tool as a Pose (Cartesian)")
         .def("__repr__", [](const PositionGroup& g) {
             std::string s = "PositionGroup(GP" + std::to_string(g.group) + ", ";
             if (!g.taught) return s + "untaught)";
@@ -203,7 +207,8 @@ void bind_core_ls(py::module_& parent) {
             return "Position(P[" + std::to_string(p.number) + "], " + std::to_string(p.groups.size()) + " group(s))";
         });
 
-    py::class_<FrameMismatch>(m, "FrameMismatch", "A motion whose P[n] was taught in another UF or UT than the active one.")
+    py::class_<FrameMismatch>(m, "FrameMismatch",
+                              "A motion whose P[n] was taught in another UF or UT than the active one.")
         .def_readonly("instruction", &FrameMismatch::instruction)
         .def_readonly("point", &FrameMismatch::point)
         .def_readonly("group", &FrameMismatch::group)
@@ -248,13 +253,12 @@ void bind_core_ls(py::module_& parent) {
                 return *pos;
             },
             py::arg("number"), py::return_value_policy::reference_internal, "P[number] (NotFound when absent).")
-        .def_property_readonly(
-            "point_numbers",
-            [](const Program& p) {
-                std::vector<int> v;
-                for (const auto& pos : p.positions) v.push_back(pos.number);
-                return v;
-            })
+        .def_property_readonly("point_numbers",
+                               [](const Program& p) {
+                                   std::vector<int> v;
+                                   for (const auto& pos : p.positions) v.push_back(pos.number);
+                                   return v;
+                               })
         .def_property_readonly("instruction_count", [](const Program& p) { return p.instructions.size(); })
         .def_property_readonly(
             "instructions",
@@ -291,7 +295,8 @@ void bind_core_ls(py::module_& parent) {
         .def("comment", &program_comment, "The /ATTR COMMENT without quotes, or None.")
         .def("attribute", &attribute_value, py::arg("canonical_key"), "The value of an /ATTR entry, or None.")
         .def("to_ls_text", [](const Program& p) { return text_of(to_ls_text(p)); })
-        .def("copy", [](const Program& p) { return p; }, "An independent copy.")
+        .def(
+            "copy", [](const Program& p) { return p; }, "An independent copy.")
         .def("__copy__", [](const Program& p) { return p; })
         .def("__deepcopy__", [](const Program& p, const py::object&) { return p; })
         .def("__repr__", [](const Program& p) {
@@ -301,7 +306,9 @@ void bind_core_ls(py::module_& parent) {
 
     m.def(
         "parse_ls",
-        [](const py::handle& text, const std::string& name) { return parse_ls(bytes_of(text, "parse_ls(text)"), name); },
+        [](const py::handle& text, const std::string& name) {
+            return parse_ls(bytes_of(text, "parse_ls(text)"), name);
+        },
         py::arg("text"), py::arg("name_for_errors") = "<text>",
         "Parses .LS text (str or bytes). Raises cellframe.Error ParseError 'name:line:column: ...' for text that "
         "cannot be a controller's file.");
@@ -338,7 +345,10 @@ void bind_core_ls(py::module_& parent) {
 
     // ---- selections and reports -----------------------------------------------------------------
     py::class_<NumberRange>(m, "NumberRange", "An inclusive range of point numbers.")
-        .def(py::init([](int a, int b) { return NumberRange{a, b}; }), py::arg("first"), py::arg("last"))
+        .def(py::init([](int a, int b) {
+                 return NumberRange{a, b};
+             }),
+             py::arg("first"), py::arg("last"))
         .def_readwrite("first", &NumberRange::first)
         .def_readwrite("last", &NumberRange::last)
         .def("__eq__", [](const NumberRange& a, const NumberRange& b) { return a == b; })
@@ -430,7 +440,9 @@ void bind_core_ls(py::module_& parent) {
 
     // ---- joint points and extended axes ----------------------------------------------------------
     py::class_<AxisOffset> axis(m, "AxisOffset", "An offset of one axis value of one motion group ('GP1:E1=+100').");
-    py::enum_<AxisOffset::Kind>(axis, "Kind").value("Extended", AxisOffset::Kind::Extended).value("Joint", AxisOffset::Kind::Joint);
+    py::enum_<AxisOffset::Kind>(axis, "Kind")
+        .value("Extended", AxisOffset::Kind::Extended)
+        .value("Joint", AxisOffset::Kind::Joint);
     axis.def(py::init<>())
         .def_readwrite("group", &AxisOffset::group)
         .def_readwrite("kind", &AxisOffset::kind)
@@ -442,21 +454,22 @@ void bind_core_ls(py::module_& parent) {
     m.def("parse_axis_offset", &parse_axis_offset, py::arg("text"),
           "Parses '[GPk:]AXIS=VALUE[UNIT]', e.g. 'E1=+100', 'GP2:J1=-90deg'.");
     py::class_<JointEditOptions>(m, "JointEditOptions", "How joint points and extended axes take part in an edit.")
-        .def(py::init([](std::optional<Robot> robot, int group, std::optional<FrameTable> frames,
-                         const SingularityThresholds& sing, bool skip, bool fixed, const std::vector<AxisOffset>& axes) {
-                 JointEditOptions o;
-                 o.robot = std::move(robot);
-                 o.robot_group = group;
-                 o.frames = std::move(frames);
-                 o.singularity = sing;
-                 o.skip_unsolved = skip;
-                 o.arm_base_fixed = fixed;
-                 o.axis_offsets = axes;
-                 return o;
-             }),
-             py::arg("robot") = py::none(), py::arg("robot_group") = 1, py::arg("frames") = py::none(),
-             py::arg("singularity") = SingularityThresholds{}, py::arg("skip_unsolved") = false,
-             py::arg("arm_base_fixed") = false, py::arg("axis_offsets") = std::vector<AxisOffset>{})
+        .def(
+            py::init([](std::optional<Robot> robot, int group, std::optional<FrameTable> frames,
+                        const SingularityThresholds& sing, bool skip, bool fixed, const std::vector<AxisOffset>& axes) {
+                JointEditOptions o;
+                o.robot = std::move(robot);
+                o.robot_group = group;
+                o.frames = std::move(frames);
+                o.singularity = sing;
+                o.skip_unsolved = skip;
+                o.arm_base_fixed = fixed;
+                o.axis_offsets = axes;
+                return o;
+            }),
+            py::arg("robot") = py::none(), py::arg("robot_group") = 1, py::arg("frames") = py::none(),
+            py::arg("singularity") = SingularityThresholds{}, py::arg("skip_unsolved") = false,
+            py::arg("arm_base_fixed") = false, py::arg("axis_offsets") = std::vector<AxisOffset>{})
         .def_readwrite("robot", &JointEditOptions::robot)
         .def_readwrite("robot_group", &JointEditOptions::robot_group)
         .def_readwrite("frames", &JointEditOptions::frames)
@@ -482,7 +495,8 @@ void bind_core_ls(py::module_& parent) {
         .def_readonly("unit", &AxisOffsetResult::unit)
         .def_readonly("moved", &AxisOffsetResult::moved)
         .def_readonly("points", &AxisOffsetResult::points);
-    py::class_<JointEditReport, EditReport>(m, "JointEditReport", "An EditReport with the joint points and axis offsets.")
+    py::class_<JointEditReport, EditReport>(m, "JointEditReport",
+                                            "An EditReport with the joint points and axis offsets.")
         .def_readonly("joints", &JointEditReport::joints)
         .def_readonly("axes", &JointEditReport::axes)
         .def_readonly("uframes_used", &JointEditReport::uframes_used)
@@ -501,8 +515,8 @@ void bind_core_ls(py::module_& parent) {
         "its bytes; a changed orientation is written nearest the values as read.");
     m.def(
         "shift",
-        [](Program& p, const py::handle& offset, const py::object& sel, const std::optional<JointEditOptions>& options)
-            -> py::object {
+        [](Program& p, const py::handle& offset, const py::object& sel,
+           const std::optional<JointEditOptions>& options) -> py::object {
             const Pose O = pose_of(offset, "offset");
             if (options) return py::cast(shift(p, O, selection_of(sel), *options));
             return py::cast(shift(p, O, selection_of(sel)));
@@ -515,8 +529,8 @@ void bind_core_ls(py::module_& parent) {
         "(JointEditReport).");
     m.def(
         "tool_shift",
-        [](Program& p, const py::handle& right, const py::object& sel, const std::optional<JointEditOptions>& options)
-            -> py::object {
+        [](Program& p, const py::handle& right, const py::object& sel,
+           const std::optional<JointEditOptions>& options) -> py::object {
             const Pose R = pose_of(right, "right");
             if (options) return py::cast(tool_shift(p, R, selection_of(sel), *options));
             return py::cast(tool_shift(p, R, selection_of(sel)));
@@ -628,8 +642,10 @@ void bind_core_ls_late(py::module_& m) {
     }
     if (!py::detail::get_type_info(typeid(RobotTool))) {
         py::class_<RobotTool>(m, "RobotTool", "A tool frame as taught on robot B for the tool number utool.")
-            .def(py::init([](int utool, const Pose& T) { return RobotTool{utool, T}; }), py::arg("utool"),
-                 py::arg("flange_T_tool"))
+            .def(py::init([](int utool, const Pose& T) {
+                     return RobotTool{utool, T};
+                 }),
+                 py::arg("utool"), py::arg("flange_T_tool"))
             .def_readwrite("utool", &RobotTool::utool)
             .def_readwrite("flange_T_tool", &RobotTool::flange_T_tool);
     }

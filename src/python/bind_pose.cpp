@@ -139,7 +139,10 @@ void bind_pose(py::module_& m) {
                  return a[i];
              })
         .def(
-            "to_array", [](const Xyzwpr& v) { return to_numpy(std::array<double, 6>{v.x, v.y, v.z, v.w, v.p, v.r}); },
+            "to_array",
+            [](const Xyzwpr& v) {
+                return to_numpy(std::array<double, 6>{v.x, v.y, v.z, v.w, v.p, v.r});
+            },
             "numpy array (6,): x, y, z, w, p, r.")
         .def(py::self == py::self)
         .def("__hash__", [](const Xyzwpr& v) { return py::hash(py::make_tuple(v.x, v.y, v.z, v.w, v.p, v.r)); })
@@ -147,7 +150,8 @@ void bind_pose(py::module_& m) {
         .def("__str__", [](const Xyzwpr& v) { return format_xyzwpr(v); })
         .def(py::pickle([](const Xyzwpr& v) { return py::make_tuple(v.x, v.y, v.z, v.w, v.p, v.r); },
                         [](const py::tuple& t) {
-                            if (t.size() != 6) throw Error(ErrorCode::SizeMismatch, "Xyzwpr: pickled state is not 6 values");
+                            if (t.size() != 6)
+                                throw Error(ErrorCode::SizeMismatch, "Xyzwpr: pickled state is not 6 values");
                             return Xyzwpr{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
                                           t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>()};
                         }));
@@ -232,7 +236,8 @@ void bind_pose(py::module_& m) {
             "The rotation as a unit quaternion (w, x, y, z), scalar part first, w >= 0 (numpy (4,)).")
         .def("inverse", &Pose::inverse, "b_T_a from a_T_b.")
         .def(
-            "rotate", [](const Pose& T, const py::handle& v) { return transform_points_impl(T, v, false, "rotate(v)"); },
+            "rotate",
+            [](const Pose& T, const py::handle& v) { return transform_points_impl(T, v, false, "rotate(v)"); },
             py::arg("v"), "Rotates directions without translating: a_R_b @ b_v, for shape (3,) or (N, 3).")
         .def(
             "__matmul__", [](const Pose& a, const Pose& b) { return a * b; }, py::is_operator(),
@@ -276,7 +281,8 @@ void bind_pose(py::module_& m) {
                 return py::tuple(rows);
             },
             [](const py::tuple& t) {
-                if (t.size() != 3) throw Error(ErrorCode::SizeMismatch, "Pose: pickled state is not 3 rows of 4 values");
+                if (t.size() != 3)
+                    throw Error(ErrorCode::SizeMismatch, "Pose: pickled state is not 3 rows of 4 values");
                 Eigen::Matrix3d R;
                 Eigen::Vector3d p;
                 for (int r = 0; r < 3; ++r) {
@@ -297,7 +303,8 @@ void bind_pose(py::module_& m) {
     m.def("format_number", &format_number, py::arg("value"), py::arg("decimals") = 3,
           "The library's number formatter: fixed notation with `decimals` decimals, never '-0.000'.");
     m.def(
-        "format_xyzwpr", [](const py::handle& v, int decimals) {
+        "format_xyzwpr",
+        [](const py::handle& v, int decimals) {
             if (py::isinstance<Pose>(v)) return format_xyzwpr(v.cast<Pose>().xyzwpr(), decimals);
             return format_xyzwpr(xyzwpr_of(v, "format_xyzwpr(v)"), decimals);
         },

@@ -117,8 +117,8 @@ std::array<double, N> vector_n(const py::handle& obj, const char* what, const ch
 inline std::vector<double> vector_any(const py::handle& obj, const char* what) {
     auto a = as_float_array(obj, what);
     if (a.ndim() != 1) {
-        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected a 1-D list of numbers, found shape " +
-                                                 shape_text(a));
+        throw Error(ErrorCode::SizeMismatch,
+                    std::string(what) + ": expected a 1-D list of numbers, found shape " + shape_text(a));
     }
     require_finite(a, what);
     return std::vector<double>(a.data(), a.data() + a.size());
@@ -131,7 +131,9 @@ struct Stack {
     py::array_t<double, py::array::c_style> array;
     py::ssize_t count = 0;
     bool single = false;
-    [[nodiscard]] const double* item(py::ssize_t i, py::ssize_t item_size) const { return array.data() + i * item_size; }
+    [[nodiscard]] const double* item(py::ssize_t i, py::ssize_t item_size) const {
+        return array.data() + i * item_size;
+    }
 };
 
 /// The Stack of `obj`, refusing another shape with SizeMismatch ("points: expected shape (3,) or
@@ -172,11 +174,12 @@ inline void require_finite_item(const Stack& s, py::ssize_t i, py::ssize_t item_
     const double* d = s.item(i, item_size);
     for (py::ssize_t j = 0; j < item_size; ++j) {
         if (!std::isfinite(d[j])) {
-            throw Error(ErrorCode::NonFinite, std::string(what) + ": " +
-                                                  (s.single ? std::string("value ") : "row " + std::to_string(i) + ", value ") +
-                                                  std::to_string(j) + " is " +
-                                                  (std::isnan(d[j]) ? "NaN" : (d[j] > 0 ? "infinity" : "-infinity")) +
-                                                  "; every value must be a finite number");
+            throw Error(ErrorCode::NonFinite,
+                        std::string(what) + ": " +
+                            (s.single ? std::string("value ") : "row " + std::to_string(i) + ", value ") +
+                            std::to_string(j) + " is " +
+                            (std::isnan(d[j]) ? "NaN" : (d[j] > 0 ? "infinity" : "-infinity")) +
+                            "; every value must be a finite number");
         }
     }
 }
