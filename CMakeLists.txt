@@ -93,11 +93,11 @@ if(CELLFRAME_BUILD_PYTHON)
                        VERBATIM)
     set(CELLFRAME_PYTHON_BUILT ON)
   else()
-    set(CELLFRAME_PYTHON_MISSING "pybind11 (Debian pybind11-dev) or the Python development files (python3-dev) were not found")
+    set(CELLFRAME_PYTHON_MISSING "pybind11 (Debian pybind11-dev) or the Python development files (python3-dev) were not found: install them and reconfigure")
     message(STATUS "cellframe: the Python module is not built: ${CELLFRAME_PYTHON_MISSING}")
   endif()
 else()
-  set(CELLFRAME_PYTHON_MISSING "CELLFRAME_BUILD_PYTHON is OFF")
+  set(CELLFRAME_PYTHON_MISSING "CELLFRAME_BUILD_PYTHON is OFF: configure with -DCELLFRAME_BUILD_PYTHON=ON")
 endif()
 
 # ---- examples, tests, benchmarks -----------------------------------------------------------------

@@ -19,6 +19,6 @@ if(CELLFRAME_PYTHON_BUILT)
   endforeach()
 else()
   add_test(NAME python_tests COMMAND ${CMAKE_COMMAND} -E echo
-           "SKIPPED: the Python module is not built (${CELLFRAME_PYTHON_MISSING}); install pybind11-dev and python3-dev and reconfigure")
+           "SKIPPED: the Python module is not built: ${CELLFRAME_PYTHON_MISSING}")
   set_tests_properties(python_tests PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
