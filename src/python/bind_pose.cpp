@@ -3,6 +3,7 @@
 
 #include <cellframe/core/format.hpp>
 #include <cellframe/core/pose.hpp>
+#include <cellframe/core/tolerances.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/operators.h>
@@ -33,31 +34,38 @@ Xyzwpr xyzwpr_of(const py::handle& obj, const char* what) {
     return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
-/// out[i] = R·p[i] + t for n points (x, y, z rows), refusing non-finite input (checked in the same
-/// pass: one comparison per value, NaN fails it too).
+/// out[i] = R·p[i] + t for n points (x, y, z rows), refusing non-finite input and coordinates
+/// beyond ±tol::max_length_mm (1 km, the library's plausibility limit: Error(OutOfRange)), checked
+/// in the same pass — one comparison per value, false for NaN too — so that no output can
+/// overflow to infinity or NaN (|R·p + t| ≤ √3·1e6 + 1e6 mm).
 void transform_rows(const Pose& T, const double* in, double* out, py::ssize_t n, bool translate, const char* what) {
     const Eigen::Matrix3d& R = T.rotation();
     const Eigen::Vector3d t = translate ? T.translation() : Eigen::Vector3d::Zero();
     const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2),
                  r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2), t0 = t(0), t1 = t(1), t2 = t(2);
-    constexpr double big = std::numeric_limits<double>::max();
-    bool finite = true;
+    constexpr double limit = tol::max_length_mm;
+    bool plausible = true;
     for (py::ssize_t i = 0; i < n; ++i) {
         const double x = in[3 * i], y = in[3 * i + 1], z = in[3 * i + 2];
-        finite &= (std::abs(x) <= big) & (std::abs(y) <= big) & (std::abs(z) <= big);
+        plausible &= (std::abs(x) <= limit) & (std::abs(y) <= limit) & (std::abs(z) <= limit);
         out[3 * i] = r00 * x + r01 * y + r02 * z + t0;
         out[3 * i + 1] = r10 * x + r11 * y + r12 * z + t1;
         out[3 * i + 2] = r20 * x + r21 * y + r22 * z + t2;
     }
-    if (!finite) {
+    if (!plausible) {
         for (py::ssize_t i = 0; i < n; ++i) {
             for (int j = 0; j < 3; ++j) {
                 const double v = in[3 * i + j];
+                const std::string where = std::string(what) + ": row " + std::to_string(i) + ", " + "xyz"[j] + " is ";
                 if (!std::isfinite(v)) {
-                    throw Error(ErrorCode::NonFinite, std::string(what) + ": row " + std::to_string(i) + ", " +
-                                                          "xyz"[j] + " is " +
+                    throw Error(ErrorCode::NonFinite, where +
                                                           (std::isnan(v) ? "NaN" : (v > 0 ? "infinity" : "-infinity")) +
                                                           "; every coordinate must be a finite number (mm)");
+                }
+                if (std::abs(v) > limit) {
+                    throw Error(ErrorCode::OutOfRange, where + format_number(v, 3) +
+                                                           " mm, beyond the plausibility limit of ±1e6 mm "
+                                                           "(tol::max_length_mm, 1 km): check the value and its unit");
                 }
             }
         }

@@ -47,7 +47,12 @@ def test_point_arrays():
     raises("NonFinite", T.__matmul__, pts, match="row 3, y is NaN")
     pts[3, 1] = -INF
     raises("NonFinite", cf.transform_points, T, pts, match="-infinity")
+    pts[3, 1] = 1e308  # finite, but the product could overflow: refused as the library refuses such lengths
+    raises("OutOfRange", T.__matmul__, pts, match="row 3, y is")
     raises("SizeMismatch", T.__matmul__, np.zeros((5, 4)), match="(N, 3)")
+    raises("SizeMismatch", T.__matmul__, np.zeros(()))
+    raises("InvalidArgument", T.__matmul__, [[1, 2, 3], [1, 2]])
+    raises("InvalidArgument", T.__matmul__, None)
     raises("SizeMismatch", T.__matmul__, np.zeros((2, 5, 3)))
     raises("SizeMismatch", T.__matmul__, [1, 2])
     raises("InvalidArgument", T.__matmul__, np.array([["a", "b", "c"]]), match="dtype")
@@ -137,3 +142,35 @@ def test_ls_errors(ls_dir, tmp_path):
     raises("OutOfRange", fanuc.reexpress, prog, 12, 0, cf.FrameTable())
     raises("WrongKind", fanuc.read_ls(ls_dir / "crlf_joint.ls").cartesian_point,
            fanuc.read_ls(ls_dir / "crlf_joint.ls").point_numbers[0])
+
+
+BAD_INPUTS = [None, "x", 1.5, [], [[]], [1, 2], [[1, 2, 3], [1, 2]], np.zeros(()), np.zeros((0,)),
+              np.full(3, NAN), np.full((2, 3), INF), np.full(6, NAN), np.full((4, 4), NAN), np.zeros((4, 4)),
+              np.full((2, 6), 1e300), np.array(["a"] * 6), np.zeros(6, dtype=complex), {"a": 1}, object()]
+
+
+def test_no_bad_input_crashes_or_returns_nan():
+    """Every array-taking entry point, every bad input: cellframe.Error (or TypeError for an object of
+    an unrelated type), never a crash, never a result holding NaN."""
+    robot = cf.Robot.preset("lrmate200id")
+    T = cf.Pose.from_xyzwpr(1, 2, 3, 4, 5, 6)
+    calls = [
+        lambda a: T @ a, lambda a: T.rotate(a), lambda a: cf.transform_points(T, a), lambda a: cf.Pose(a),
+        lambda a: cf.Pose.from_xyzwpr(a), lambda a: cf.Pose.from_matrix(a), lambda a: cf.Pose.from_translation(a),
+        lambda a: cf.Pose.project_from_matrix(a), lambda a: cf.Pose.from_quaternion(a, [0, 0, 0]),
+        lambda a: cf.matrices_from_xyzwpr(a), lambda a: cf.xyzwpr_from_matrices(a), lambda a: cf.compose_xyzwpr(T, a),
+        lambda a: robot.forward(a), lambda a: cf.fk(robot, a), lambda a: robot.inverse_batch(a),
+        lambda a: cf.ik(robot, a), lambda a: robot.config_of(a), lambda a: robot.solve(a, cf.Config()),
+        lambda a: robot.solve_nearest(T, a), lambda a: robot.singularity_distances(a),
+        lambda a: cf.JointPoint(a), lambda a: cf.Xyzwpr.from_array(a), lambda a: cf.circle_through(a, [0, 0, 1], [1, 0, 0]),
+        lambda a: cf.fanuc.parse_ls(a), lambda a: cf.fanuc.PointSelection(numbers=a),
+    ]
+    for call in calls:
+        for a in BAD_INPUTS:
+            try:
+                out = call(a)
+            except (cf.Error, TypeError):
+                continue
+            values = out.matrix() if isinstance(out, cf.Pose) else out
+            if isinstance(values, np.ndarray) and values.dtype.kind == "f":
+                assert np.all(np.isfinite(values)), (call, a)
