@@ -322,10 +322,29 @@ void bind_pose(py::module_& m) {
     // ---- vectorised: the loops are in C++ -------------------------------------------------------
     m.def(
         "transform_points",
-        [](const Pose& T, const py::handle& points) { return transform_points_impl(T, points, true, "points"); },
-        py::arg("a_T_b"), py::arg("points"),
+        [](const Pose& T, const py::handle& points, const py::object& out) -> py::object {
+            if (out.is_none()) return transform_points_impl(T, points, true, "points");
+            const Stack s = stack_of(points, {3}, "points", "x, y, z in mm");
+            if (!py::isinstance<py::array_t<double>>(out)) {
+                throw Error(ErrorCode::InvalidArgument, "out: expected a float64 numpy array, found a " +
+                                                            std::string(py::str(out.get_type().attr("__name__"))));
+            }
+            auto o = py::reinterpret_borrow<py::array>(out);
+            const bool same_shape =
+                o.ndim() == s.array.ndim() && o.shape(0) == s.array.shape(0) && (o.ndim() == 1 || o.shape(1) == 3);
+            if (o.dtype().kind() != 'f' || o.itemsize() != 8 || !(o.flags() & py::array::c_style) || !o.writeable() ||
+                !same_shape) {
+                throw Error(ErrorCode::SizeMismatch, "out: expected a writeable C-contiguous float64 array of shape " +
+                                                         shape_text(s.array) + ", found dtype '" +
+                                                         std::string(py::str(o.dtype())) + "' shape " + shape_text(o));
+            }
+            transform_rows(T, s.array.data(), static_cast<double*>(o.mutable_data()), s.count, true, "points");
+            return out;
+        },
+        py::arg("a_T_b"), py::arg("points"), py::arg("out") = py::none(),
         "a_p = a_T_b @ b_p for N points: points of shape (N, 3) (or (3,)) in mm, float or int; returns a new float64 "
-        "array of the same shape. Raises cellframe.Error SizeMismatch for another shape, InvalidArgument for a "
+        "array of the same shape, or writes into `out` (a C-contiguous float64 array of that shape; it may be the "
+        "input itself) and returns it. Raises cellframe.Error SizeMismatch for another shape, InvalidArgument for a "
         "non-numeric dtype, NonFinite naming the first row with NaN or infinity.");
     m.def(
         "matrices_from_xyzwpr",

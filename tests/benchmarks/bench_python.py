@@ -47,11 +47,19 @@ def main() -> None:
         print(f"| {name} | {count:,} | {t * 1e3:.2f} ms | {t / count * 1e9:.1f} ns | {count / t / 1e6:.2f} M/s | "
               f"{base_name} | {ratio} |")
 
+    # The C++ loop (best of `repeats` passes over preallocated vectors) is measured before and after
+    # the Python calls and the better of the two kept, so that both see the same load (the machine
+    # may be shared). "out=buffer" writes into a preallocated array as the C++ loop does; the other
+    # rows allocate their result (24 MB for 10^6 points: page faults included).
+    out = np.empty_like(pts)
     cpp = cf._bench_transform_points_cpp(T, pts, args.repeats) * n
+    tpo = best(lambda: cf.transform_points(T, pts, out=out), args.repeats)
     py = best(lambda: T @ pts, args.repeats)
-    row("Pose @ (N, 3) points", n, py, f"C++ loop T * p[i]: {cpp / n * 1e9:.1f} ns", cpp)
     tp = best(lambda: cf.transform_points(T, pts), args.repeats)
+    cpp = min(cpp, cf._bench_transform_points_cpp(T, pts, args.repeats) * n)
+    row("Pose @ (N, 3) points (new output array)", n, py, f"C++ loop T * p[i]: {cpp / n * 1e9:.1f} ns", cpp)
     row("transform_points(T, (N, 3))", n, tp, "C++ loop", cpp)
+    row("transform_points(T, (N, 3), out=buffer)", n, tpo, "C++ loop", cpp)
     npy = best(lambda: pts @ T.rotation.T + T.translation, args.repeats)
     row("numpy pts @ R.T + t (reference)", n, npy, "C++ loop", cpp)
 

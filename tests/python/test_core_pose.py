@@ -96,6 +96,16 @@ def test_composition_inverse_and_points_against_numpy(rng):
     expected = pts @ A.rotation.T + A.translation
     np.testing.assert_allclose(A @ pts, expected, atol=1e-9)
     np.testing.assert_allclose(cf.transform_points(A, pts), expected, atol=1e-9)
+    out = np.empty_like(pts)
+    assert cf.transform_points(A, pts, out=out) is out
+    np.testing.assert_array_equal(out, A @ pts)
+    inplace = pts.copy()
+    cf.transform_points(A, inplace, out=inplace)  # in place: each row is read before it is written
+    np.testing.assert_array_equal(inplace, A @ pts)
+    for bad in (np.empty((len(pts), 4)), np.empty(len(pts) * 3), np.empty_like(pts, dtype=np.float32),
+                np.asfortranarray(np.empty_like(pts)), [0.0] * 3):
+        with pytest.raises(cf.Error):
+            cf.transform_points(A, pts, out=bad)
     np.testing.assert_allclose(A @ pts[0], expected[0], atol=1e-9)
     np.testing.assert_allclose(A.rotate(pts), pts @ A.rotation.T, atol=1e-9)
     # a_T_b @ b_T_c == a_T_c on points too
