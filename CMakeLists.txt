@@ -68,7 +68,12 @@ endif()
 # Built into build/python/ (PYTHONPATH=build/python), installed into the interpreter's
 # site-packages under the install prefix (docs/python.md).
 set(CELLFRAME_PYTHON_BUILT OFF)
-if(CELLFRAME_BUILD_PYTHON)
+if(CELLFRAME_BUILD_PYTHON AND CELLFRAME_SANITIZE)
+  # An ASan-instrumented module cannot be loaded into the uninstrumented interpreter (the ASan
+  # runtime must come first): the sanitizer build leaves the module out and its tests say so.
+  set(CELLFRAME_PYTHON_MISSING "not built in the sanitizer build (CELLFRAME_SANITIZE): an ASan module does not load into an uninstrumented python3")
+  message(STATUS "cellframe: the Python module is not built: ${CELLFRAME_PYTHON_MISSING}")
+elseif(CELLFRAME_BUILD_PYTHON)
   # Debian's interpreter (/usr/bin/python3, with python3-numpy, -scipy and -pytest) unless
   # -DPython3_EXECUTABLE=... names another: a pyenv or virtualenv python earlier in PATH would
   # otherwise be found first, and the module would not import into /usr/bin/python3.
