@@ -31,7 +31,8 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
 cmake --build build -j"$(nproc)" --target walkthrough cellframe_cli
 ./build/examples/walkthrough
 # The Python module (docs/python.md), when CMake found pybind11 and the Python headers.
-if cmake --build build --target help | grep -q 'cellframe_python'; then
+targets=$(cmake --build build --target help)  # (not `| grep -q`: with pipefail its early exit fails the pipe)
+if [[ "$targets" == *cellframe_python* ]]; then
   cmake --build build -j"$(nproc)" --target cellframe_python
   python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt)
   echo
