@@ -124,12 +124,15 @@ py::object forward_any(const Robot& robot, const py::handle& joints, const std::
     }
     py::array_t<double> out = new_array({s.count, 4, 4});
     double* o = out.mutable_data();
-    for_rows(s.count, false, "joints", [&](py::ssize_t i) {
-        require_finite_item(s, i, 6, "joints");
-        Joints q;
-        std::memcpy(q.data(), s.item(i, 6), sizeof(double) * 6);
-        write_matrix(o + 16 * i, tool ? robot.forward(q, *tool) : robot.forward(q));
-    });
+    {
+        py::gil_scoped_release release;  // the loop touches no Python object
+        for_rows(s.count, false, "joints", [&](py::ssize_t i) {
+            require_finite_item(s, i, 6, "joints");
+            Joints q;
+            std::memcpy(q.data(), s.item(i, 6), sizeof(double) * 6);
+            write_matrix(o + 16 * i, tool ? robot.forward(q, *tool) : robot.forward(q));
+        });
+    }
     return out;
 }
 
@@ -155,15 +158,19 @@ IkBatch inverse_batch(const Robot& robot, const py::handle& poses) {
     std::memset(j, 0, sizeof(double) * static_cast<std::size_t>(n * 48));
     std::memset(w, 0, sizeof(bool) * static_cast<std::size_t>(n * 8));
     b.configs.resize(T.size());
-    for_rows(n, false, "poses", [&](py::ssize_t i) {
-        const IkSolutions sols = robot.inverse(T[static_cast<std::size_t>(i)]);
-        c[i] = static_cast<std::int64_t>(sols.size());
-        for (std::size_t k = 0; k < sols.size(); ++k) {
-            std::memcpy(j + 48 * i + 6 * static_cast<py::ssize_t>(k), sols[k].joints_deg.data(), sizeof(double) * 6);
-            w[8 * i + static_cast<py::ssize_t>(k)] = sols[k].within_limits;
-            b.configs[static_cast<std::size_t>(i)].push_back(sols[k].config);
-        }
-    });
+    {
+        py::gil_scoped_release release;  // the loop touches no Python object (configs is a C++ vector)
+        for_rows(n, false, "poses", [&](py::ssize_t i) {
+            const IkSolutions sols = robot.inverse(T[static_cast<std::size_t>(i)]);
+            c[i] = static_cast<std::int64_t>(sols.size());
+            for (std::size_t k = 0; k < sols.size(); ++k) {
+                std::memcpy(j + 48 * i + 6 * static_cast<py::ssize_t>(k), sols[k].joints_deg.data(),
+                            sizeof(double) * 6);
+                w[8 * i + static_cast<py::ssize_t>(k)] = sols[k].within_limits;
+                b.configs[static_cast<std::size_t>(i)].push_back(sols[k].config);
+            }
+        });
+    }
     return b;
 }
 

@@ -75,7 +75,12 @@ void transform_rows(const Pose& T, const double* in, double* out, py::ssize_t n,
 py::array_t<double> transform_points_impl(const Pose& T, const py::handle& points, bool translate, const char* what) {
     const Stack s = stack_of(points, {3}, what, "x, y, z in mm");
     py::array_t<double> out = s.single ? new_array({3}) : new_array({s.count, 3});
-    transform_rows(T, s.array.data(), out.mutable_data(), s.count, translate, what);
+    double* o = out.mutable_data();
+    {
+        // The loop touches no Python object: other Python threads run meanwhile.
+        py::gil_scoped_release release;
+        transform_rows(T, s.array.data(), o, s.count, translate, what);
+    }
     return out;
 }
 
@@ -338,7 +343,11 @@ void bind_pose(py::module_& m) {
                                                          shape_text(s.array) + ", found dtype '" +
                                                          std::string(py::str(o.dtype())) + "' shape " + shape_text(o));
             }
-            transform_rows(T, s.array.data(), static_cast<double*>(o.mutable_data()), s.count, true, "points");
+            double* dst = static_cast<double*>(o.mutable_data());
+            {
+                py::gil_scoped_release release;
+                transform_rows(T, s.array.data(), dst, s.count, true, "points");
+            }
             return out;
         },
         py::arg("a_T_b"), py::arg("points"), py::arg("out") = py::none(),

@@ -183,3 +183,33 @@ def test_motion_checks():
     assert e.value.code == "CollinearPoints"
     p = cf.LspbProfile.plan(1.0, 4.0)
     assert p.position(0) == 0 and p.position(p.duration_s) == 1
+
+
+def test_batch_loops_release_the_gil_and_still_raise(rng):
+    """transform_points, Robot.forward and inverse_batch run without the GIL: threads give the same
+    results, and an error inside the loop still arrives as cellframe.Error."""
+    import threading
+
+    robot = cf.Robot.preset("lrmate200id")
+    q = random_joints(rng, robot, 2000)
+    pts = rng.uniform(-100, 100, (200_000, 3))
+    T = cf.Pose.from_xyzwpr(1, 2, 3, 4, 5, 6)
+    expected = (T @ pts, robot.forward(q), robot.inverse_batch(robot.forward(q)).joints)
+    results = []
+
+    def work():
+        results.append((cf.transform_points(T, pts), robot.forward(q), robot.inverse_batch(robot.forward(q)).joints))
+
+    threads = [threading.Thread(target=work) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(results) == 3
+    for r in results:
+        for a, b in zip(r, expected):
+            np.testing.assert_array_equal(a, b)
+    bad = q.copy()
+    bad[1500, 2] = float("nan")
+    with pytest.raises(cf.Error, match="row 1500"):
+        robot.forward(bad)
