@@ -1,4 +1,7 @@
-// Teaching, offsets, vision, cell transfer, workcell, calibration and compensation.
+// Teaching, offsets, vision, cell transfer, workcell, calibration and compensation: the one entry
+// bind_apps(m), which calls the parts in src/python/bind_apps_*.cpp (bind_apps.hpp).
+
+#include "bind_apps.hpp"
 
 #include "bindings.hpp"
 
@@ -7,7 +10,11 @@ namespace py = pybind11;
 namespace cellframe::python {
 
 void bind_apps(py::module_& m) {
-    (void)m;  // filled by the application bindings
+    bind_apps_robot_stub(m);  // only registers what bind_core has not (see the file)
+    bind_apps_teach(m);
+    bind_apps_cell(m);
+    bind_apps_workcell(m);
+    bind_apps_calibration(m);
 }
 
 }  // namespace cellframe::python

@@ -83,3 +83,229 @@ inline Eigen::Matrix4d matrix4(const py::handle& obj, const char* what) {
 }
 
 }  // namespace cellframe::python
+
+// ---- applications (src/python/bind_apps*.cpp): lists of points, joints and poses, numpy results ---
+
+#include <cellframe/core/pose.hpp>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace cellframe::python {
+
+/// N rows of `cols` finite numbers from an array of shape (N, cols) or a list of sequences; an
+/// empty list is N = 0. Refuses other shapes (SizeMismatch naming `what`, the shape found and
+/// `meaning`, e.g. "x, y, z in mm"), non-numbers and non-finite values.
+inline py::array_t<double, py::array::c_style> rows_of(const py::handle& obj, py::ssize_t cols, const char* what,
+                                                       const char* meaning) {
+    if ((py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) && py::len(obj) == 0) {
+        return py::array_t<double, py::array::c_style>(std::vector<py::ssize_t>{0, cols});
+    }
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 2 || a.shape(1) != cols) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected an array of shape (N, " +
+                                                 std::to_string(cols) + ") (" + meaning + " per row), found shape " +
+                                                 shape_text(a));
+    }
+    require_finite(a, what);
+    return a;
+}
+
+/// Points (mm) from an (N, 3) array or a list of 3-sequences.
+inline std::vector<Eigen::Vector3d> points3(const py::handle& obj, const char* what) {
+    auto a = rows_of(obj, 3, what, "x, y, z in mm");
+    std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(a.shape(0)));
+    const double* d = a.data();
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {d[3 * i], d[3 * i + 1], d[3 * i + 2]};
+    return out;
+}
+
+/// 2D points from an (N, 2) array (`meaning` says what a row is).
+inline std::vector<Eigen::Vector2d> points2(const py::handle& obj, const char* what, const char* meaning) {
+    auto a = rows_of(obj, 2, what, meaning);
+    std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(a.shape(0)));
+    const double* d = a.data();
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {d[2 * i], d[2 * i + 1]};
+    return out;
+}
+
+/// Joint sets (deg, J1..J6) from an (N, 6) array.
+inline std::vector<std::array<double, 6>> joints6(const py::handle& obj, const char* what) {
+    auto a = rows_of(obj, 6, what, "J1..J6 in degrees");
+    std::vector<std::array<double, 6>> out(static_cast<std::size_t>(a.shape(0)));
+    const double* d = a.data();
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t j = 0; j < 6; ++j) out[i][j] = d[6 * i + j];
+    return out;
+}
+
+/// One joint set (deg) from 6 values.
+inline std::array<double, 6> joints_one(const py::handle& obj, const char* what) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 1 || a.shape(0) != 6) {
+        throw Error(ErrorCode::SizeMismatch,
+                    std::string(what) + ": expected 6 joint values (J1..J6 in degrees), found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    std::array<double, 6> q{};
+    for (std::size_t j = 0; j < 6; ++j) q[j] = a.data()[j];
+    return q;
+}
+
+/// N finite values from a 1-D array or a list (`meaning` says what an entry is).
+inline std::vector<double> values1(const py::handle& obj, const char* what, const char* meaning) {
+    if ((py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) && py::len(obj) == 0) return {};
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 1) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected a 1-D array (" + meaning +
+                                                 " per entry), found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    return {a.data(), a.data() + a.size()};
+}
+
+/// Target numbers (whole numbers ≥ 0), one per measurement; None gives `n` zeros.
+inline std::vector<std::size_t> target_numbers(const py::handle& obj, std::size_t n, const char* what) {
+    if (obj.is_none()) return std::vector<std::size_t>(n, 0);
+    const std::vector<double> v = values1(obj, what, "a target number 0, 1, 2, ...");
+    if (v.size() != n) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": " + std::to_string(v.size()) +
+                                                 " target numbers for " + std::to_string(n) +
+                                                 " measurements; give one per measurement (or none: all target 0)");
+    }
+    std::vector<std::size_t> out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (v[i] < 0.0 || v[i] != std::floor(v[i]) || v[i] > 1e6) {
+            throw Error(ErrorCode::InvalidArgument, std::string(what) + "[" + std::to_string(i) + "] is " +
+                                                        std::to_string(v[i]) +
+                                                        ": a target number is a whole number 0, 1, 2, ... (at most 1e6)");
+        }
+        out[i] = static_cast<std::size_t>(v[i]);
+    }
+    return out;
+}
+
+/// Poses from a list of cellframe.Pose, an (N, 6) array of FANUC x, y, z, w, p, r (mm, deg) or an
+/// (N, 4, 4) array of rigid matrices (each checked: NotRigid otherwise).
+inline std::vector<Pose> poses_from(const py::handle& obj, const char* what) {
+    std::vector<Pose> out;
+    if (py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) {
+        const auto seq = py::reinterpret_borrow<py::sequence>(obj);
+        bool all_poses = py::len(seq) > 0;
+        for (const auto item : seq) all_poses = all_poses && py::isinstance<Pose>(item);
+        if (all_poses) {
+            for (const auto item : seq) out.push_back(item.cast<Pose>());
+            return out;
+        }
+        if (py::len(seq) == 0) return out;
+    }
+    auto a = as_float_array(obj, what);
+    if (a.ndim() == 2 && a.shape(1) == 6) {
+        require_finite(a, what);
+        const double* d = a.data();
+        for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+            const double* r = d + 6 * i;
+            out.push_back(Pose::from_xyzwpr({r[0], r[1], r[2], r[3], r[4], r[5]}));
+        }
+        return out;
+    }
+    if (a.ndim() == 3 && a.shape(1) == 4 && a.shape(2) == 4) {
+        require_finite(a, what);
+        const double* d = a.data();
+        for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+            Eigen::Matrix4d M;
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) M(r, c) = d[16 * i + 4 * r + c];
+            out.push_back(Pose::from_matrix(M));
+        }
+        return out;
+    }
+    throw Error(ErrorCode::SizeMismatch, std::string(what) +
+                                             ": expected a list of cellframe.Pose, an (N, 6) array of x, y, z (mm), "
+                                             "w, p, r (deg) or an (N, 4, 4) array of rigid matrices, found shape " +
+                                             shape_text(a));
+}
+
+/// numpy copies of library values: (n,), (3,), (2,), (N,), (N, 3), (n, n), (6,).
+inline py::array_t<double> np_vec(const double* v, py::ssize_t n) {
+    py::array_t<double> a(n);
+    std::copy(v, v + n, a.mutable_data());
+    return a;
+}
+inline py::array_t<double> np_vec3(const Eigen::Vector3d& v) { return np_vec(v.data(), 3); }
+inline py::array_t<double> np_vec2(const Eigen::Vector2d& v) { return np_vec(v.data(), 2); }
+inline py::array_t<double> np_values(const std::vector<double>& v) {
+    return np_vec(v.data(), static_cast<py::ssize_t>(v.size()));
+}
+inline py::array_t<double> np_rows3(const std::vector<Eigen::Vector3d>& v) {
+    py::array_t<double> a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(v.size()), 3});
+    double* d = a.mutable_data();
+    for (std::size_t i = 0; i < v.size(); ++i)
+        for (Eigen::Index j = 0; j < 3; ++j) d[3 * i + static_cast<std::size_t>(j)] = v[i](j);
+    return a;
+}
+template <int N>
+inline py::array_t<double> np_matrix(const Eigen::Matrix<double, N, N>& M) {
+    py::array_t<double> a(std::vector<py::ssize_t>{N, N});
+    double* d = a.mutable_data();
+    for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c) d[N * r + c] = M(r, c);
+    return a;
+}
+inline py::array_t<double> np_square(std::size_t n, const std::vector<double>& row_major) {
+    const auto s = static_cast<py::ssize_t>(n);
+    py::array_t<double> a(std::vector<py::ssize_t>{s, s});
+    std::copy(row_major.begin(), row_major.end(), a.mutable_data());
+    return a;
+}
+inline py::array_t<double> np_joints(const std::array<double, 6>& q) { return np_vec(q.data(), 6); }
+
+/// A 3×3 matrix from a (3, 3) array, finite.
+inline Eigen::Matrix3d matrix3(const py::handle& obj, const char* what) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) {
+        throw Error(ErrorCode::SizeMismatch,
+                    std::string(what) + ": expected a 3x3 matrix, found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    Eigen::Matrix3d M;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) M(r, c) = a.data()[3 * r + c];
+    return M;
+}
+
+/// A 2-vector from 2 numbers, finite.
+inline Eigen::Vector2d vector2(const py::handle& obj, const char* what) {
+    auto a = as_float_array(obj, what);
+    if (a.ndim() != 1 || a.shape(0) != 2) {
+        throw Error(ErrorCode::SizeMismatch, std::string(what) + ": expected 2 values, found shape " + shape_text(a));
+    }
+    require_finite(a, what);
+    return {a.data()[0], a.data()[1]};
+}
+
+/// An options struct from keyword arguments, `cellframe.TeachTolerances(min_rotation_deg=20)`:
+/// each keyword sets the attribute of that name (T must be registered); an unknown name is
+/// refused (InvalidArgument listing the fields).
+template <typename T>
+inline T options_from_kwargs(const py::kwargs& kw, const char* type_name) {
+    T t{};
+    py::object self = py::cast(&t, py::return_value_policy::reference);
+    for (const auto& item : kw) {
+        const std::string key = py::str(item.first);
+        if (key.empty() || key[0] == '_' || !py::hasattr(self, key.c_str())) {
+            std::string fields;
+            for (const auto& name : py::module_::import("builtins").attr("dir")(self)) {
+                const std::string n = py::str(name);
+                if (!n.empty() && n[0] != '_') fields += (fields.empty() ? "" : ", ") + n;
+            }
+            throw Error(ErrorCode::InvalidArgument,
+                        std::string(type_name) + " has no field '" + key + "'; the fields are: " + fields);
+        }
+        self.attr(key.c_str()) = item.second;
+    }
+    return t;
+}
+
+}  // namespace cellframe::python

@@ -1,0 +1,2 @@
+#include "bind_apps.hpp"
+namespace cellframe::python { void bind_apps_cell(pybind11::module_&) {} }
