@@ -21,6 +21,14 @@ def robot(name="lrmate200id"):
     raise RuntimeError("the module binds no robot presets")
 
 
+def singularity_distances(robot_, q):
+    """(wrist_deg, shoulder_mm, elbow_deg) of a joint set, whether the binding returns a record or a tuple."""
+    d = robot_.singularity_distances(q)
+    if hasattr(d, "wrist_deg"):
+        return d.wrist_deg, d.shoulder_mm, d.elbow_deg
+    return tuple(d)
+
+
 def rot(axis, deg):
     """Rotation about an axis (any length) by deg degrees (Rodrigues)."""
     k = np.asarray(axis, dtype=float)
