@@ -282,3 +282,47 @@ def test_model_queries_refuse_wrong_use(sim):
     with pytest.raises(cellframe.Error) as e:
         cellframe.tool_from_target(cal, np.eye(2))
     assert e.value.code == "SizeMismatch"
+
+
+def test_locate_anchor_finds_the_cable_device_with_the_calibrated_robot(sim):
+    cell, cal, rng = sim
+    # the identified R differs from the true R by what J1's unidentifiable parameters leave to the
+    # device frame: identified_T_true = cal.device_T_base⁻¹ · true device_T_base
+    identified_T_true = inv(cal.device_T_base.matrix()) @ cell.device_T_base
+    anchor_true, offset = np.array([650.0, 250.0, -320.0]), -55.0
+    poses = random_poses(rng, 30)
+    lengths = np.array(
+        [np.linalg.norm((cell.base_T_flange(q) @ np.append(cell.flange_p_target, 1))[:3] - anchor_true) + offset for q in poses]
+    )
+    fit = cellframe.locate_anchor(cal, poses, lengths)
+    np.testing.assert_allclose(fit.base_p_anchor, (identified_T_true @ np.append(anchor_true, 1))[:3], atol=1e-5)
+    assert fit.length_offset_mm == pytest.approx(offset, abs=1e-5)
+    given = cellframe.locate_anchor(cal, poses, lengths, length_offset_mm=offset)
+    assert given.length_offset_std_mm == 0.0 and given.residual_mm.shape == (30,)
+    with pytest.raises(cellframe.Error) as e:
+        cellframe.locate_anchor(cal, poses[:3], lengths[:3])
+    assert e.value.code == "TooFewInputs"
+
+
+def test_robot_transfer_between_the_same_calibrated_robot_is_the_identity(lrmate, sim):
+    cell, cal, rng = sim
+    a = cellframe.CalibratedRobot(lrmate, cal)
+    qs = np.array([[10, 20, -10, 30, -60, 40], [-20, 10, 5, -40, 70, 10.0]])
+    tool = cellframe.Pose.from_xyzwpr(0, 0, 100, 0, 0, 0)
+    out = cellframe.transfer_joints_to_robot(a, a, qs, cellframe.Pose(), tool, tool)
+    for c, q in zip(out, qs):
+        np.testing.assert_allclose(c.joints_deg, q, atol=1e-6)
+    frames = cellframe.FrameTable()
+    frames.set_utool(1, tool)
+    pts = []
+    for q in qs:
+        base_T_tool = lrmate.forward(q).matrix() @ tool.matrix()
+        pts.append(cellframe.CartesianPoint(P(base_T_tool), uframe=0, utool=1, config=lrmate.config_of(q)))
+    realized = cellframe.realized_point(a, pts[0], frames)
+    np.testing.assert_allclose(
+        realized.uf_T_tool.matrix(), cal.base_T_flange(qs[0]).matrix() @ tool.matrix(), atol=1e-9
+    )
+    tr = cellframe.transfer_to_robot(a, a, pts, frames, cellframe.Pose())
+    assert len(tr.points) == len(tr.joints) == 2
+    for j, q in zip(tr.joints, qs):
+        np.testing.assert_allclose(list(j.joints), q, atol=1e-6)
