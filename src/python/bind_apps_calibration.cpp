@@ -188,7 +188,8 @@ void bind_results(py::module_& m) {
         .def_readonly("mean_mm", &AccuracyStats::mean_mm)
         .def_readonly("rms_mm", &AccuracyStats::rms_mm)
         .def_readonly("max_mm", &AccuracyStats::max_mm);
-    py::class_<NominalFit>(m, "NominalFit", "The frames found with the NOMINAL kinematics: the accuracy before calibration.")
+    py::class_<NominalFit>(m, "NominalFit",
+                           "The frames found with the NOMINAL kinematics: the accuracy before calibration.")
         .def_readonly("device_T_base", &NominalFit::device_T_base)
         .def_property_readonly("flange_p_targets", [](const NominalFit& f) { return np_rows3(f.flange_p_targets); })
         .def_property_readonly("base_p_anchor", [](const NominalFit& f) { return np_vec3(f.base_p_anchor); })
@@ -301,8 +302,7 @@ void bind_identification(py::module_& m) {
             return calibrate(robot, cable_measurements(joints_deg, lengths_mm, targets), options);
         },
         py::arg("robot"), py::arg("joints_deg"), py::kw_only(), py::arg("device_p") = py::none(),
-        py::arg("lengths_mm") = py::none(), py::arg("targets") = py::none(),
-        py::arg("options") = CalibrationOptions{},
+        py::arg("lengths_mm") = py::none(), py::arg("targets") = py::none(), py::arg("options") = CalibrationOptions{},
         "Identifies the robot (chapter §5 steps 1–3) from measured poses: joints_deg (N, 6) as the controller shows "
         "them, and either device_p (N, 3), the target measured by a 3D device (tracker, camera) in its frame, or "
         "lengths_mm (N,), cable readings (DynaCal). targets (N,) numbers the target of each measurement (default "
@@ -416,9 +416,8 @@ void bind_compensation(py::module_& m) {
     m.def(
         "compensate_points",
         [](const Calibration& cal, const Robot& robot, const std::vector<CartesianPoint>& points,
-           const FrameTable& frames, const CompensationOptions& options) {
-            return compensate_points(cal, robot, points, frames, options);
-        },
+           const FrameTable& frames,
+           const CompensationOptions& options) { return compensate_points(cal, robot, points, frames, options); },
         py::arg("calibration"), py::arg("robot"), py::arg("points"), py::arg("frames"),
         py::arg("options") = CompensationOptions{},
         "Compensates Cartesian program points (each flange target flange_in_base(point, frames), in its CONFIG): a "
@@ -426,9 +425,8 @@ void bind_compensation(py::module_& m) {
     m.def(
         "compensate_program",
         [](const Calibration& cal, const Robot& robot, const std::vector<CartesianPoint>& points,
-           const FrameTable& frames, const CompensationOptions& options) {
-            return compensate_program(cal, robot, points, frames, options);
-        },
+           const FrameTable& frames,
+           const CompensationOptions& options) { return compensate_program(cal, robot, points, frames, options); },
         py::arg("calibration"), py::arg("robot"), py::arg("points"), py::arg("frames"),
         py::arg("options") = CompensationOptions{},
         "The compensated program as Cartesian points for the controller (each re-expressed in its own UF/UT with "
@@ -491,8 +489,10 @@ void bind_calibrated_frames(py::module_& m) {
 
 void bind_robot_transfer(py::module_& m) {
     py::class_<CalibratedRobot>(m, "CalibratedRobot", "A robot with its identification.")
-        .def(py::init([](const Robot& r, const Calibration& c) { return CalibratedRobot{r, c}; }), py::arg("robot"),
-             py::arg("calibration"))
+        .def(py::init([](const Robot& r, const Calibration& c) {
+                 return CalibratedRobot{r, c};
+             }),
+             py::arg("robot"), py::arg("calibration"))
         .def_readonly("robot", &CalibratedRobot::robot)
         .def_readonly("calibration", &CalibratedRobot::calibration);
     m.def("realized_point", &realized_point, py::arg("robot"), py::arg("point"), py::arg("frames"),

@@ -59,9 +59,10 @@ void bind_offsets(py::module_& m) {
           "The frame offset as a system utility (Eq. 14): the shifted pose in R kept and re-expressed in UF "
           "new_uframe. Raises OutOfRange for frame numbers outside the table.");
 
-    py::enum_<CartesianOffsetMode>(m, "CartesianOffsetMode",
-                                   "How a Cartesian offset register combines with a Cartesian point: Frame, P' = PR @ P "
-                                   "($OFFSET_CART = TRUE); Componentwise, x y z w p r added ($OFFSET_CART = FALSE).")
+    py::enum_<CartesianOffsetMode>(
+        m, "CartesianOffsetMode",
+        "How a Cartesian offset register combines with a Cartesian point: Frame, P' = PR @ P "
+        "($OFFSET_CART = TRUE); Componentwise, x y z w p r added ($OFFSET_CART = FALSE).")
         .value("Frame", CartesianOffsetMode::Frame)
         .value("Componentwise", CartesianOffsetMode::Componentwise);
     m.def("apply_offset",
@@ -80,9 +81,12 @@ void bind_offsets(py::module_& m) {
 }
 
 void bind_vision(py::module_& m) {
-    py::class_<Vision2d>(m, "Vision2d", "A 2D vision measurement in the vision frame Vis: x, y (mm), roll (deg about Vis z).")
-        .def(py::init([](double x, double y, double roll) { return Vision2d{x, y, roll}; }), py::arg("x") = 0.0,
-             py::arg("y") = 0.0, py::arg("roll") = 0.0)
+    py::class_<Vision2d>(m, "Vision2d",
+                         "A 2D vision measurement in the vision frame Vis: x, y (mm), roll (deg about Vis z).")
+        .def(py::init([](double x, double y, double roll) {
+                 return Vision2d{x, y, roll};
+             }),
+             py::arg("x") = 0.0, py::arg("y") = 0.0, py::arg("roll") = 0.0)
         .def_readwrite("x", &Vision2d::x, "mm")
         .def_readwrite("y", &Vision2d::y, "mm")
         .def_readwrite("roll", &Vision2d::roll, "deg, about the Vis z axis")
@@ -99,15 +103,19 @@ void bind_vision(py::module_& m) {
           "The vision offset of a fixed camera whose Vis coincides with UF_cal (Eq. 16): Ov = found @ ref.inverse(); "
           "every point P taught in UF_cal on the reference part, shifted to Ov @ P, is on the found part. (Eq. 17 as "
           "printed gives the identity.)");
-    m.def("fixed_camera_offset", py::overload_cast<const Pose&, const Pose&, const Pose&, const Pose&>(&fixed_camera_offset),
+    m.def("fixed_camera_offset",
+          py::overload_cast<const Pose&, const Pose&, const Pose&, const Pose&>(&fixed_camera_offset),
           py::arg("vis_T_obj_ref"), py::arg("vis_T_obj_found"), py::arg("base_T_ufcal"), py::arg("base_T_uf"),
           "The same offset for points taught in another user frame base_T_uf.");
     m.def("camera_on_flange", &camera_on_flange, py::arg("base_T_flange_at_calibration"), py::arg("base_T_ufcal"),
           "Where the vision frame sits on the flange (Eq. 18): flange_T_vis = base_T_flange_at_calibration.inverse() "
           "@ base_T_ufcal.");
-    py::class_<CameraSnap>(m, "CameraSnap", "One snap: the flange pose when the picture was taken and the part found in Vis.")
-        .def(py::init([](const Pose& f, const Pose& o) { return CameraSnap{f, o}; }), py::arg("base_T_flange"),
-             py::arg("vis_T_obj"))
+    py::class_<CameraSnap>(m, "CameraSnap",
+                           "One snap: the flange pose when the picture was taken and the part found in Vis.")
+        .def(py::init([](const Pose& f, const Pose& o) {
+                 return CameraSnap{f, o};
+             }),
+             py::arg("base_T_flange"), py::arg("vis_T_obj"))
         .def_readwrite("base_T_flange", &CameraSnap::base_T_flange)
         .def_readwrite("vis_T_obj", &CameraSnap::vis_T_obj);
     m.def("object_in_base", &object_in_base, py::arg("flange_T_vis"), py::arg("snap"),
@@ -159,8 +167,10 @@ void bind_vision(py::module_& m) {
     py::class_<PixelFind>(m, "PixelFind",
                           "A pattern found in the image: origin (u, v pixels) and the direction of its x axis, "
                           "angle_deg from +u towards +v.")
-        .def(py::init([](double u, double v, double a) { return PixelFind{u, v, a}; }), py::arg("u") = 0.0,
-             py::arg("v") = 0.0, py::arg("angle_deg") = 0.0)
+        .def(py::init([](double u, double v, double a) {
+                 return PixelFind{u, v, a};
+             }),
+             py::arg("u") = 0.0, py::arg("v") = 0.0, py::arg("angle_deg") = 0.0)
         .def_readwrite("u", &PixelFind::u)
         .def_readwrite("v", &PixelFind::v)
         .def_readwrite("angle_deg", &PixelFind::angle_deg);
@@ -175,7 +185,8 @@ void bind_vision(py::module_& m) {
             "|mapped pixel − position in Vis| per dot (mm)")
         .def_readonly("rms_mm", &GridCalibration::rms_mm)
         .def_readonly("max_mm", &GridCalibration::max_mm)
-        .def_readonly("mm_per_pixel", &GridCalibration::mm_per_pixel, "size of one pixel on the sheet at the dots' centroid")
+        .def_readonly("mm_per_pixel", &GridCalibration::mm_per_pixel,
+                      "size of one pixel on the sheet at the dots' centroid")
         .def_readonly("angles_reversed", &GridCalibration::angles_reversed,
                       "True when image angles turn the opposite way to roll about Vis z")
         .def_readonly("min_dot_weight", &GridCalibration::min_dot_weight)
@@ -206,9 +217,10 @@ void bind_vision(py::module_& m) {
             const auto px = points2(pixels, "pixels", "u, v in pixels");
             const auto vp = points2(vis_p, "vis_p", "x, y in mm on the grid sheet");
             if (px.size() != vp.size()) {
-                throw Error(ErrorCode::SizeMismatch, "calibrate_grid: " + std::to_string(px.size()) + " pixels but " +
-                                                         std::to_string(vp.size()) +
-                                                         " sheet positions; give one of each per dot, in the same order");
+                throw Error(ErrorCode::SizeMismatch,
+                            "calibrate_grid: " + std::to_string(px.size()) + " pixels but " +
+                                std::to_string(vp.size()) +
+                                " sheet positions; give one of each per dot, in the same order");
             }
             std::vector<GridDot> dots;
             for (std::size_t i = 0; i < px.size(); ++i) dots.push_back({px[i], vp[i]});
@@ -232,7 +244,8 @@ void bind_vision(py::module_& m) {
         .def_readonly("fit", &VisionFrameCheck::fit, "FrameFit with pose = base_T_vis");
     m.def(
         "check_vision_frame",
-        [](const Pose& base_T_ufcal, const py::handle& vis_p, const py::handle& base_p, const FitFrameOptions& options) {
+        [](const Pose& base_T_ufcal, const py::handle& vis_p, const py::handle& base_p,
+           const FitFrameOptions& options) {
             const auto v = points2(vis_p, "vis_p", "x, y in mm on the grid sheet");
             const auto b = points3(base_p, "base_p");
             if (v.size() != b.size()) {
@@ -257,7 +270,8 @@ void bind_cell_transfer(py::module_& m) {
     m.def("cell_frame_offset", &cell_frame_offset, py::arg("baseA_T_uf"), py::arg("baseB_T_baseA"),
           "The offset of a user frame between the cells (Eq. 24 under Eq. 23): Oc = baseA_T_uf.inverse() @ "
           "baseB_T_baseA @ baseA_T_uf; P_B = Oc @ P_A with the same UF values.");
-    py::class_<CellAlignment>(m, "CellAlignment", "The fixture measured in both cells and the transform between the bases.")
+    py::class_<CellAlignment>(m, "CellAlignment",
+                              "The fixture measured in both cells and the transform between the bases.")
         .def_readonly("baseB_T_baseA", &CellAlignment::baseB_T_baseA, "Eq. 22")
         .def_readonly("fixture_in_a", &CellAlignment::fixture_in_a, "FrameFit, pose = baseA_T_fixture")
         .def_readonly("fixture_in_b", &CellAlignment::fixture_in_b, "FrameFit, pose = baseB_T_fixture")
@@ -291,11 +305,14 @@ void bind_cell_transfer(py::module_& m) {
         .value("ShiftPoints", TransferMode::ShiftPoints, "Eq. 23–24: UFRAMEs keep cell A's values; points move")
         .value("RewriteFrames", TransferMode::RewriteFrames, "points keep their numbers; UFRAMEs rewritten");
     py::enum_<ToolTransfer>(m, "ToolTransfer", "Where the tool difference between the two robots goes.")
-        .value("KeepToolValues", ToolTransfer::KeepToolValues, "UTOOLs keep cell A's values; points absorb the difference")
+        .value("KeepToolValues", ToolTransfer::KeepToolValues,
+               "UTOOLs keep cell A's values; points absorb the difference")
         .value("UseTaughtTools", ToolTransfer::UseTaughtTools, "UTOOLs get the values taught on robot B");
     py::class_<RobotTool>(m, "RobotTool", "A tool frame as taught on robot B for tool number utool.")
-        .def(py::init([](int utool, const Pose& t) { return RobotTool{utool, t}; }), py::arg("utool"),
-             py::arg("flange_T_tool"))
+        .def(py::init([](int utool, const Pose& t) {
+                 return RobotTool{utool, t};
+             }),
+             py::arg("utool"), py::arg("flange_T_tool"))
         .def_readwrite("utool", &RobotTool::utool)
         .def_readwrite("flange_T_tool", &RobotTool::flange_T_tool);
     py::class_<CellTransfer>(m, "CellTransfer", "The converted program for cell B.")

@@ -34,7 +34,7 @@ void bind_apps_robot_stub(py::module_& m) {
         py::class_<CartesianPoint>(m, "CartesianPoint", "A Cartesian robot point (stub of the application bindings)")
             .def(py::init([](const Pose& uf_T_tool, int uframe, int utool, const Config& config,
                              std::vector<double> extended_axes, std::string comment) {
-                     return CartesianPoint{uf_T_tool, uframe, utool, config, std::move(extended_axes),
+                     return CartesianPoint{uf_T_tool,         uframe, utool, config, std::move(extended_axes),
                                            std::move(comment)};
                  }),
                  py::arg("uf_T_tool"), py::arg("uframe") = 0, py::arg("utool") = 0, py::arg("config") = Config{},

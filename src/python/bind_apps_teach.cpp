@@ -70,7 +70,8 @@ void bind_apps_teach(py::module_& m) {
             "residuals", [](const FrameFit& f) { return np_rows3(f.residuals); },
             "measured − pose @ frame per point, in the measured frame (mm), numpy (N, 3)")
         .def_property_readonly(
-            "residual_mm", [](const FrameFit& f) { return np_values(f.residual_mm); }, "|residuals[i]| (mm), numpy (N,)")
+            "residual_mm", [](const FrameFit& f) { return np_values(f.residual_mm); },
+            "|residuals[i]| (mm), numpy (N,)")
         .def_readonly("rms_mm", &FrameFit::rms_mm, "sqrt(mean |r_i|²), mm")
         .def_readonly("max_mm", &FrameFit::max_mm, "max |r_i|, mm")
         .def_property_readonly(

@@ -73,8 +73,12 @@ void bind_apps_workcell(py::module_& m) {
         .def("base_T_device", &Workcell::base_T_device, py::arg("name"),
              "base_T_device = cell_T_base.inverse() @ cell_T_device. Raises NotFound.")
         .def(
-            "add_path", [](Workcell& w, std::string name, const std::string& device) { return w.add_path(std::move(name), device); },
-            py::arg("name"), py::arg("device"), "Step 1: a tag path attached to a device. Raises InvalidArgument, NotFound, Duplicate.")
+            "add_path",
+            [](Workcell& w, std::string name, const std::string& device) {
+                return w.add_path(std::move(name), device);
+            },
+            py::arg("name"), py::arg("device"),
+            "Step 1: a tag path attached to a device. Raises InvalidArgument, NotFound, Duplicate.")
         .def("add_tag", &Workcell::add_tag, py::arg("path"), py::arg("name"), py::arg("device_T_tag"),
              "Step 2: appends a tag with its pose in the path's device frame. Raises NotFound, InvalidArgument, "
              "Duplicate.")
@@ -96,7 +100,8 @@ void bind_apps_workcell(py::module_& m) {
     m.def(
         "surface_tag",
         [](const py::handle& p, const py::handle& normal, Axis axis, const py::handle& reference) {
-            return surface_tag(vector3(p, "device_p"), vector3(normal, "normal"), axis, vector3(reference, "reference"));
+            return surface_tag(vector3(p, "device_p"), vector3(normal, "normal"), axis,
+                               vector3(reference, "reference"));
         },
         py::arg("device_p"), py::arg("normal"), py::arg("approach_axis"), py::arg("reference") = unit_x,
         "A tag at device_p whose approach_axis is along the surface normal; the next axis (x→y→z→x) is reference "
@@ -107,7 +112,8 @@ void bind_apps_workcell(py::module_& m) {
             return snap_vertex(g, v, R.is_none() ? Eigen::Matrix3d::Identity() : matrix3(R, "device_R_tag"));
         },
         py::arg("geometry"), py::arg("vertex"), py::arg("device_R_tag") = py::none(),
-        "A tag on a vertex with orientation device_R_tag (3, 3; default the device axes). Raises OutOfRange, NotRigid.");
+        "A tag on a vertex with orientation device_R_tag (3, 3; default the device axes). Raises OutOfRange, "
+        "NotRigid.");
     m.def(
         "snap_edge_midpoint",
         [](const DeviceGeometry& g, std::size_t v0, std::size_t v1, const py::handle& R) {

@@ -177,9 +177,9 @@ inline std::vector<std::size_t> target_numbers(const py::handle& obj, std::size_
     std::vector<std::size_t> out(n);
     for (std::size_t i = 0; i < n; ++i) {
         if (v[i] < 0.0 || v[i] != std::floor(v[i]) || v[i] > 1e6) {
-            throw Error(ErrorCode::InvalidArgument, std::string(what) + "[" + std::to_string(i) + "] is " +
-                                                        std::to_string(v[i]) +
-                                                        ": a target number is a whole number 0, 1, 2, ... (at most 1e6)");
+            throw Error(ErrorCode::InvalidArgument,
+                        std::string(what) + "[" + std::to_string(i) + "] is " + std::to_string(v[i]) +
+                            ": a target number is a whole number 0, 1, 2, ... (at most 1e6)");
         }
         out[i] = static_cast<std::size_t>(v[i]);
     }
