@@ -21,3 +21,15 @@ if(TARGET cellframe_cli AND CELLFRAME_BUILD_TESTS)
                          ENVIRONMENT "CELLFRAME=$<TARGET_FILE:cellframe_cli>")
   endforeach()
 endif()
+
+# The Python examples (examples/python/*.py): each runs with the built module on PYTHONPATH and must
+# exit 0.
+if(CELLFRAME_PYTHON_BUILT AND CELLFRAME_BUILD_TESTS)
+  file(GLOB CELLFRAME_PYTHON_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
+  foreach(script ${CELLFRAME_PYTHON_EXAMPLES})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME example_python_${name} COMMAND ${Python3_EXECUTABLE} ${script})
+    set_tests_properties(example_python_${name} PROPERTIES LABELS "example;python"
+                         ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:cellframe_python>")
+  endforeach()
+endif()
