@@ -31,6 +31,7 @@ void bind_dh_chain(py::module_& m) {
     if (!is_registered<DhJoint>()) {
         py::class_<DhJoint>(m, "DhJoint", "The parameters of one joint of a DH chain (mm, deg).")
             .def(py::init([](const py::kwargs& kw) { return options_from_kwargs<DhJoint>(kw, "DhJoint"); }))
+        .def("__repr__", [](const DhJoint& o) { return options_repr(o, "DhJoint"); })
             .def_readwrite("a_mm", &DhJoint::a_mm)
             .def_readwrite("alpha_deg", &DhJoint::alpha_deg)
             .def_readwrite("d_mm", &DhJoint::d_mm)
@@ -280,6 +281,7 @@ void bind_identification(py::module_& m) {
                                    "Options of calibrate(), as keywords: CalibrationOptions(min_poses=30, ...).")
         .def(py::init(
             [](const py::kwargs& kw) { return options_from_kwargs<CalibrationOptions>(kw, "CalibrationOptions"); }))
+        .def("__repr__", [](const CalibrationOptions& o) { return options_repr(o, "CalibrationOptions"); })
         .def_readwrite("min_poses", &CalibrationOptions::min_poses, "fewer poses are refused (chapter: at least 30)")
         .def_property(
             "flange_p_target_guess", [](const CalibrationOptions& o) { return np_rows3(o.flange_p_target_guess); },
@@ -333,6 +335,7 @@ void bind_planning(py::module_& m) {
     py::class_<PoseSelectionOptions>(m, "PoseSelectionOptions", "Options of the pose planning functions, as keywords.")
         .def(py::init(
             [](const py::kwargs& kw) { return options_from_kwargs<PoseSelectionOptions>(kw, "PoseSelectionOptions"); }))
+        .def("__repr__", [](const PoseSelectionOptions& o) { return options_repr(o, "PoseSelectionOptions"); })
         .def_readwrite("kind", &PoseSelectionOptions::kind)
         .def_readwrite("index", &PoseSelectionOptions::index)
         .def_property(
@@ -384,6 +387,7 @@ void bind_compensation(py::module_& m) {
     py::class_<CompensationOptions>(m, "CompensationOptions", "Options of the compensation, as keywords.")
         .def(py::init(
             [](const py::kwargs& kw) { return options_from_kwargs<CompensationOptions>(kw, "CompensationOptions"); }))
+        .def("__repr__", [](const CompensationOptions& o) { return options_repr(o, "CompensationOptions"); })
         .def_readwrite("tolerance_mm", &CompensationOptions::tolerance_mm)
         .def_readwrite("tolerance_rad", &CompensationOptions::tolerance_rad)
         .def_readwrite("max_iterations", &CompensationOptions::max_iterations);
@@ -501,6 +505,7 @@ void bind_robot_transfer(py::module_& m) {
     py::class_<RobotTransferOptions>(m, "RobotTransferOptions", "Options of transfer_to_robot, as keywords.")
         .def(py::init(
             [](const py::kwargs& kw) { return options_from_kwargs<RobotTransferOptions>(kw, "RobotTransferOptions"); }))
+        .def("__repr__", [](const RobotTransferOptions& o) { return options_repr(o, "RobotTransferOptions"); })
         .def_readwrite("mode", &RobotTransferOptions::mode)
         .def_readwrite("tools", &RobotTransferOptions::tools)
         .def_readwrite("robot_b_tools", &RobotTransferOptions::robot_b_tools)

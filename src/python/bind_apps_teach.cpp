@@ -58,6 +58,7 @@ void bind_apps_teach(py::module_& m) {
                                 "Limits of fit_frame, as keywords: FitFrameOptions(min_spread_mm=1.0, "
                                 "residual_warn_mm=0.5). A limit of 0 switches the check off down to a hard floor.")
         .def(py::init([](const py::kwargs& kw) { return options_from_kwargs<FitFrameOptions>(kw, "FitFrameOptions"); }))
+        .def("__repr__", [](const FitFrameOptions& o) { return options_repr(o, "FitFrameOptions"); })
         .def_readwrite("min_spread_mm", &FitFrameOptions::min_spread_mm,
                        "each point set must spread at least this (rms, mm) about its centroid and off its best-fit "
                        "line")
@@ -100,6 +101,7 @@ void bind_apps_teach(py::module_& m) {
                                 "Limits of the teaching functions, as keywords: TeachTolerances(min_rotation_deg=30, "
                                 "...). A limit of 0 switches the check off down to a hard floor.")
         .def(py::init([](const py::kwargs& kw) { return options_from_kwargs<TeachTolerances>(kw, "TeachTolerances"); }))
+        .def("__repr__", [](const TeachTolerances& o) { return options_repr(o, "TeachTolerances"); })
         .def_readwrite("min_rotation_deg", &TeachTolerances::min_rotation_deg,
                        "touches: the largest relative rotation between two touch poses must reach this (deg)")
         .def_readwrite("min_axis_spread_deg", &TeachTolerances::min_axis_spread_deg,

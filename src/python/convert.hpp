@@ -308,4 +308,21 @@ inline T options_from_kwargs(const py::kwargs& kw, const char* type_name) {
     return t;
 }
 
+/// "TypeName(field=value, ...)" of an options struct (its public attributes, T registered).
+template <typename T>
+inline std::string options_repr(const T& t, const char* type_name) {
+    py::object self = py::cast(&t, py::return_value_policy::reference);
+    std::string out = std::string(type_name) + "(";
+    bool first = true;
+    for (const auto& name : py::module_::import("builtins").attr("dir")(self)) {
+        const std::string n = py::str(name);
+        if (n.empty() || n[0] == '_') continue;
+        py::object v = self.attr(n.c_str());
+        if (PyCallable_Check(v.ptr())) continue;
+        out += (first ? "" : ", ") + n + "=" + std::string(py::repr(v));
+        first = false;
+    }
+    return out + ")";
+}
+
 }  // namespace cellframe::python
