@@ -31,7 +31,7 @@ void bind_dh_chain(py::module_& m) {
     if (!is_registered<DhJoint>()) {
         py::class_<DhJoint>(m, "DhJoint", "The parameters of one joint of a DH chain (mm, deg).")
             .def(py::init([](const py::kwargs& kw) { return options_from_kwargs<DhJoint>(kw, "DhJoint"); }))
-        .def("__repr__", [](const DhJoint& o) { return options_repr(o, "DhJoint"); })
+            .def("__repr__", [](const DhJoint& o) { return options_repr(o, "DhJoint"); })
             .def_readwrite("a_mm", &DhJoint::a_mm)
             .def_readwrite("alpha_deg", &DhJoint::alpha_deg)
             .def_readwrite("d_mm", &DhJoint::d_mm)
@@ -51,7 +51,7 @@ void bind_dh_chain(py::module_& m) {
             .def_readwrite("j2_j3_coupled", &DhChain::j2_j3_coupled)
             .def(
                 "forward",
-                [](const DhChain& c, const py::handle& q) {
+                [](const DhChain& c, const ArrayLike& q) {
                     const std::vector<double> v = values1(q, "joints_deg", "a joint value in degrees");
                     return forward(c, v);
                 },
@@ -60,7 +60,7 @@ void bind_dh_chain(py::module_& m) {
                 "the controller shows them. Raises SizeMismatch, InvalidArgument, NonFinite.")
             .def(
                 "link_frames",
-                [](const DhChain& c, const py::handle& q) {
+                [](const DhChain& c, const ArrayLike& q) {
                     const std::vector<double> v = values1(q, "joints_deg", "a joint value in degrees");
                     return link_frames(c, v);
                 },
@@ -79,7 +79,7 @@ std::string parameter_repr(const CalibrationParameter& p) {
 
 /// Either position measurements (device_p) or cable lengths (lengths_mm), never both or neither.
 enum class Given { Positions, Lengths };
-Given which_measurements(const py::handle& device_p, const py::handle& lengths_mm, const char* function) {
+Given which_measurements(const ArrayLike& device_p, const ArrayLike& lengths_mm, const char* function) {
     if (device_p.is_none() == lengths_mm.is_none()) {
         throw Error(ErrorCode::Ambiguous, std::string(function) +
                                               ": give either device_p (an (N, 3) array of measured target positions, "
@@ -89,8 +89,8 @@ Given which_measurements(const py::handle& device_p, const py::handle& lengths_m
     return device_p.is_none() ? Given::Lengths : Given::Positions;
 }
 
-std::vector<PointMeasurement> point_measurements(const py::handle& joints_deg, const py::handle& device_p,
-                                                 const py::handle& targets) {
+std::vector<PointMeasurement> point_measurements(const ArrayLike& joints_deg, const ArrayLike& device_p,
+                                                 const ArrayLike& targets) {
     const auto q = joints6(joints_deg, "joints_deg");
     const auto p = points3(device_p, "device_p");
     if (q.size() != p.size()) {
@@ -103,8 +103,8 @@ std::vector<PointMeasurement> point_measurements(const py::handle& joints_deg, c
     return out;
 }
 
-std::vector<CableMeasurement> cable_measurements(const py::handle& joints_deg, const py::handle& lengths_mm,
-                                                 const py::handle& targets) {
+std::vector<CableMeasurement> cable_measurements(const ArrayLike& joints_deg, const ArrayLike& lengths_mm,
+                                                 const ArrayLike& targets) {
     const auto q = joints6(joints_deg, "joints_deg");
     const auto l = values1(lengths_mm, "lengths_mm", "a cable reading in mm");
     if (q.size() != l.size()) {
@@ -119,7 +119,7 @@ std::vector<CableMeasurement> cable_measurements(const py::handle& joints_deg, c
 
 /// Applies f(joints) → Eigen::Vector3d to (6,) → (3,) or (N, 6) → (N, 3).
 template <typename F>
-py::object per_joints3(const py::handle& q, F&& f) {
+py::object per_joints3(const ArrayLike& q, F&& f) {
     auto a = as_float_array(q, "joints_deg");
     if (a.ndim() == 1) return np_vec3(f(joints_one(q, "joints_deg")));
     std::vector<Eigen::Vector3d> out;
@@ -236,7 +236,7 @@ void bind_results(py::module_& m) {
         .def_readonly("warnings", &Calibration::warnings, "list of Warning (NotExcited, Outlier, BeyondLimits)")
         .def(
             "predict",
-            [](const Calibration& c, const py::handle& q, std::size_t target) {
+            [](const Calibration& c, const ArrayLike& q, std::size_t target) {
                 return per_joints3(q, [&](const std::array<double, 6>& j) { return c.predict(j, target); });
             },
             py::arg("joints_deg"), py::arg("target") = 0,
@@ -244,7 +244,7 @@ void bind_results(py::module_& m) {
             "or (N, 6) → (N, 3). Raises NonFinite, NotFound (target not calibrated).")
         .def(
             "predict_length",
-            [](const Calibration& c, const py::handle& q, std::size_t target) -> py::object {
+            [](const Calibration& c, const ArrayLike& q, std::size_t target) -> py::object {
                 auto a = as_float_array(q, "joints_deg");
                 if (a.ndim() == 1) return py::float_(c.predict_length(joints_one(q, "joints_deg"), target));
                 std::vector<double> out;
@@ -256,11 +256,11 @@ void bind_results(py::module_& m) {
             "for a position-device calibration.")
         .def(
             "base_T_flange",
-            [](const Calibration& c, const py::handle& q) { return c.base_T_flange(joints_one(q, "joints_deg")); },
+            [](const Calibration& c, const ArrayLike& q) { return c.base_T_flange(joints_one(q, "joints_deg")); },
             py::arg("joints_deg"), "The flange pose in R by the identified kinematics.")
         .def(
             "base_p_target",
-            [](const Calibration& c, const py::handle& q, std::size_t target) {
+            [](const Calibration& c, const ArrayLike& q, std::size_t target) {
                 return per_joints3(q, [&](const std::array<double, 6>& j) { return c.base_p_target(j, target); });
             },
             py::arg("joints_deg"), py::arg("target") = 0,
@@ -285,7 +285,7 @@ void bind_identification(py::module_& m) {
         .def_readwrite("min_poses", &CalibrationOptions::min_poses, "fewer poses are refused (chapter: at least 30)")
         .def_property(
             "flange_p_target_guess", [](const CalibrationOptions& o) { return np_rows3(o.flange_p_target_guess); },
-            [](CalibrationOptions& o, const py::handle& v) {
+            [](CalibrationOptions& o, const ArrayLike& v) {
                 o.flange_p_target_guess = points3(v, "flange_p_target_guess");
             },
             "initial guesses of the targets on the flange (mm), (T, 3); missing ones start at the flange centre")
@@ -296,8 +296,8 @@ void bind_identification(py::module_& m) {
 
     m.def(
         "calibrate",
-        [](const Robot& robot, const py::handle& joints_deg, const py::handle& device_p, const py::handle& lengths_mm,
-           const py::handle& targets, const CalibrationOptions& options) {
+        [](const Robot& robot, const ArrayLike& joints_deg, const ArrayLike& device_p, const ArrayLike& lengths_mm,
+           const ArrayLike& targets, const CalibrationOptions& options) {
             if (which_measurements(device_p, lengths_mm, "calibrate") == Given::Positions) {
                 return calibrate(robot, point_measurements(joints_deg, device_p, targets), options);
             }
@@ -313,8 +313,8 @@ void bind_identification(py::module_& m) {
         "TooFewInputs (< options.min_poses), NonFinite, InvalidArgument, NotIdentifiable, NotConverged.");
     m.def(
         "evaluate",
-        [](const Calibration& calibration, const py::handle& joints_deg, const py::handle& device_p,
-           const py::handle& lengths_mm, const py::handle& targets, ModelChoice model) {
+        [](const Calibration& calibration, const ArrayLike& joints_deg, const ArrayLike& device_p,
+           const ArrayLike& lengths_mm, const ArrayLike& targets, ModelChoice model) {
             if (which_measurements(device_p, lengths_mm, "evaluate") == Given::Positions) {
                 return evaluate(calibration, point_measurements(joints_deg, device_p, targets), model);
             }
@@ -340,7 +340,7 @@ void bind_planning(py::module_& m) {
         .def_readwrite("index", &PoseSelectionOptions::index)
         .def_property(
             "flange_p_target", [](const PoseSelectionOptions& o) { return np_vec3(o.flange_p_target); },
-            [](PoseSelectionOptions& o, const py::handle& v) { o.flange_p_target = vector3(v, "flange_p_target"); },
+            [](PoseSelectionOptions& o, const ArrayLike& v) { o.flange_p_target = vector3(v, "flange_p_target"); },
             "where the target will be on the flange (mm)")
         .def_property(
             "base_p_anchor",
@@ -348,7 +348,7 @@ void bind_planning(py::module_& m) {
                 if (!o.base_p_anchor) return py::none();
                 return np_vec3(*o.base_p_anchor);
             },
-            [](PoseSelectionOptions& o, const py::handle& v) {
+            [](PoseSelectionOptions& o, const ArrayLike& v) {
                 if (v.is_none()) {
                     o.base_p_anchor.reset();
                 } else {
@@ -359,7 +359,7 @@ void bind_planning(py::module_& m) {
         .def_readwrite("identifiability_tolerance", &PoseSelectionOptions::identifiability_tolerance);
     m.def(
         "observability",
-        [](const Robot& robot, const py::handle& poses, const PoseSelectionOptions& options) {
+        [](const Robot& robot, const ArrayLike& poses, const PoseSelectionOptions& options) {
             return observability(robot, joints6(poses, "poses"), options);
         },
         py::arg("robot"), py::arg("poses"), py::arg("options") = PoseSelectionOptions{},
@@ -374,7 +374,7 @@ void bind_planning(py::module_& m) {
         .def_readonly("warnings", &PosePlan::warnings);
     m.def(
         "plan_calibration_poses",
-        [](const Robot& robot, const py::handle& candidates, std::size_t count, const PoseSelectionOptions& options) {
+        [](const Robot& robot, const ArrayLike& candidates, std::size_t count, const PoseSelectionOptions& options) {
             return plan_calibration_poses(robot, joints6(candidates, "candidates"), count, options);
         },
         py::arg("robot"), py::arg("candidates"), py::arg("count"), py::arg("options") = PoseSelectionOptions{},
@@ -410,7 +410,7 @@ void bind_compensation(py::module_& m) {
           "by the nominal IK in config. Raises Unreachable, JointLimit, NotConverged.");
     m.def(
         "compensate_nearest",
-        [](const Calibration& cal, const Robot& robot, const Pose& target, const py::handle& seed,
+        [](const Calibration& cal, const Robot& robot, const Pose& target, const ArrayLike& seed,
            const CompensationOptions& options) {
             return compensate_nearest(cal, robot, target, joints_one(seed, "seed_deg"), options);
         },
@@ -449,7 +449,7 @@ void bind_compensation(py::module_& m) {
 void bind_calibrated_frames(py::module_& m) {
     m.def(
         "tool_from_target",
-        [](const Calibration& cal, const py::handle& R, std::size_t target) {
+        [](const Calibration& cal, const ArrayLike& R, std::size_t target) {
             return tool_from_target(cal, matrix3(R, "flange_R_tool"), target);
         },
         py::arg("calibration"), py::arg("flange_R_tool"), py::arg("target") = 0,
@@ -457,7 +457,7 @@ void bind_calibrated_frames(py::module_& m) {
         "(3, 3). Raises NotFound, NotRigid.");
     m.def(
         "tool_from_targets",
-        [](const Calibration& cal, const py::handle& tool_p) {
+        [](const Calibration& cal, const ArrayLike& tool_p) {
             return tool_from_targets(cal, points3(tool_p, "tool_p_targets"));
         },
         py::arg("calibration"), py::arg("tool_p_targets"),
@@ -473,8 +473,8 @@ void bind_calibrated_frames(py::module_& m) {
         .def_readonly("max_mm", &AnchorFit::max_mm);
     m.def(
         "locate_anchor",
-        [](const Calibration& cal, const py::handle& joints_deg, const py::handle& lengths_mm,
-           const py::handle& targets, std::optional<double> length_offset_mm) {
+        [](const Calibration& cal, const ArrayLike& joints_deg, const ArrayLike& lengths_mm, const ArrayLike& targets,
+           std::optional<double> length_offset_mm) {
             return locate_anchor(cal, cable_measurements(joints_deg, lengths_mm, targets), length_offset_mm);
         },
         py::arg("calibration"), py::arg("joints_deg"), py::arg("lengths_mm"), py::arg("targets") = py::none(),
@@ -483,7 +483,7 @@ void bind_calibrated_frames(py::module_& m) {
         "fitted unless given). Raises TooFewInputs, NotIdentifiable, NonFinite, NotFound, SizeMismatch.");
     m.def(
         "locate_fixture",
-        [](const py::handle& fixture_p, const py::handle& base_p) {
+        [](const ArrayLike& fixture_p, const ArrayLike& base_p) {
             return locate_fixture(points3(fixture_p, "fixture_p_alignment"), points3(base_p, "base_p_alignment"));
         },
         py::arg("fixture_p_alignment"), py::arg("base_p_alignment"),
@@ -528,7 +528,7 @@ void bind_robot_transfer(py::module_& m) {
         "compensated on B).");
     m.def(
         "transfer_joints_to_robot",
-        [](const CalibratedRobot& a, const CalibratedRobot& b, const py::handle& joints_a, const Pose& baseB_T_baseA,
+        [](const CalibratedRobot& a, const CalibratedRobot& b, const ArrayLike& joints_a, const Pose& baseB_T_baseA,
            const Pose& tool_a, const Pose& tool_b, const CompensationOptions& options) {
             return transfer_joints_to_robot(a, b, joints6(joints_a, "joints_a"), baseB_T_baseA, tool_a, tool_b,
                                             options);

@@ -193,7 +193,7 @@ void bind_vision(py::module_& m) {
         .def_readonly("warnings", &GridCalibration::warnings)
         .def(
             "to_vis",
-            [](const GridCalibration& g, const py::handle& pixel) -> py::object {
+            [](const GridCalibration& g, const ArrayLike& pixel) -> py::object {
                 auto a = as_float_array(pixel, "pixel");
                 if (a.ndim() == 1) return np_vec2(g.to_vis(vector2(pixel, "pixel")));
                 const auto px = points2(pixel, "pixels", "u, v in pixels");
@@ -213,7 +213,7 @@ void bind_vision(py::module_& m) {
              "The Vision2d (x, y, roll) in Vis of a PixelFind. Raises as to_vis.");
     m.def(
         "calibrate_grid",
-        [](const py::handle& pixels, const py::handle& vis_p) {
+        [](const ArrayLike& pixels, const ArrayLike& vis_p) {
             const auto px = points2(pixels, "pixels", "u, v in pixels");
             const auto vp = points2(vis_p, "vis_p", "x, y in mm on the grid sheet");
             if (px.size() != vp.size()) {
@@ -244,8 +244,7 @@ void bind_vision(py::module_& m) {
         .def_readonly("fit", &VisionFrameCheck::fit, "FrameFit with pose = base_T_vis");
     m.def(
         "check_vision_frame",
-        [](const Pose& base_T_ufcal, const py::handle& vis_p, const py::handle& base_p,
-           const FitFrameOptions& options) {
+        [](const Pose& base_T_ufcal, const ArrayLike& vis_p, const ArrayLike& base_p, const FitFrameOptions& options) {
             const auto v = points2(vis_p, "vis_p", "x, y in mm on the grid sheet");
             const auto b = points3(base_p, "base_p");
             if (v.size() != b.size()) {
@@ -278,7 +277,7 @@ void bind_cell_transfer(py::module_& m) {
         .def_readonly("sigma_mm", &CellAlignment::sigma_mm, "measurement noise per coordinate from both fits (mm)")
         .def(
             "transfer_sigma_mm",
-            [](const CellAlignment& a, const py::handle& p, double s) {
+            [](const CellAlignment& a, const ArrayLike& p, double s) {
                 return a.transfer_sigma_mm(vector3(p, "baseA_p"), s);
             },
             py::arg("baseA_p"), py::arg("measurement_sigma_mm"),
@@ -292,7 +291,7 @@ void bind_cell_transfer(py::module_& m) {
         .def_readonly("point_count", &CellAlignment::point_count);
     m.def(
         "align_cells",
-        [](const py::handle& fixture_points, const py::handle& a, const py::handle& b, const FitFrameOptions& options) {
+        [](const ArrayLike& fixture_points, const ArrayLike& a, const ArrayLike& b, const FitFrameOptions& options) {
             return align_cells(points3(fixture_points, "fixture_points"), points3(a, "baseA_points"),
                                points3(b, "baseB_points"), options);
         },

@@ -80,7 +80,7 @@ void bind_apps_robot_stub(py::module_& m) {
         py::class_<Robot>(m, "Robot", "A 6-axis arm (stub of the application bindings)")
             .def_property_readonly("name", [](const Robot& r) { return r.model().name; })
             .def(
-                "forward", [](const Robot& r, const py::handle& q) { return r.forward(joints_one(q, "q_deg")); },
+                "forward", [](const Robot& r, const ArrayLike& q) { return r.forward(joints_one(q, "q_deg")); },
                 py::arg("q_deg"))
             .def(
                 "solve",
@@ -89,11 +89,11 @@ void bind_apps_robot_stub(py::module_& m) {
                 },
                 py::arg("base_T_flange"), py::arg("config"))
             .def(
-                "config_of", [](const Robot& r, const py::handle& q) { return r.config_of(joints_one(q, "q_deg")); },
+                "config_of", [](const Robot& r, const ArrayLike& q) { return r.config_of(joints_one(q, "q_deg")); },
                 py::arg("q_deg"))
             .def(
                 "singularity_distances",
-                [](const Robot& r, const py::handle& q) {
+                [](const Robot& r, const ArrayLike& q) {
                     const SingularityDistances d = r.singularity_distances(joints_one(q, "q_deg"));
                     return py::make_tuple(d.wrist_deg, d.shoulder_mm, d.elbow_deg);
                 },

@@ -82,7 +82,7 @@ void bind_apps_teach(py::module_& m) {
 
     m.def(
         "fit_frame",
-        [](const py::handle& frame_points, const py::handle& measured_points, const FitFrameOptions& options) {
+        [](const ArrayLike& frame_points, const ArrayLike& measured_points, const FitFrameOptions& options) {
             const auto f = points3(frame_points, "frame_points");
             const auto g = points3(measured_points, "measured_points");
             return fit_frame(f, g, options);
@@ -222,7 +222,7 @@ void bind_apps_teach(py::module_& m) {
 
     m.def(
         "teach_tool_points",
-        [](const py::handle& touches, const TeachTolerances& tolerances) {
+        [](const ArrayLike& touches, const TeachTolerances& tolerances) {
             return teach_tool_points(poses_from(touches, "touches"), tolerances);
         },
         py::arg("touches"), py::arg("tolerances") = TeachTolerances{},
@@ -238,7 +238,7 @@ void bind_apps_teach(py::module_& m) {
           "reference point. As teach_tool_points (same result, same errors).");
     m.def(
         "teach_tool_six_point",
-        [](const py::handle& touches, const Pose& orient_origin, const Pose& x_point, const Pose& second_point,
+        [](const ArrayLike& touches, const Pose& orient_origin, const Pose& x_point, const Pose& second_point,
            SixPointMethod method, const TeachTolerances& tolerances) {
             return teach_tool_six_point(poses_from(touches, "touches"), orient_origin, x_point, second_point, method,
                                         tolerances);
@@ -251,7 +251,7 @@ void bind_apps_teach(py::module_& m) {
         "CoincidentPoints (a move shorter than min_move_mm) and CollinearPoints (directions near parallel).");
     m.def(
         "teach_user_frame_three_point",
-        [](const py::handle& origin, const py::handle& x_point, const py::handle& y_point,
+        [](const ArrayLike& origin, const ArrayLike& x_point, const ArrayLike& y_point,
            const TeachTolerances& tolerances) {
             return teach_user_frame_three_point(vector3(origin, "origin"), vector3(x_point, "x_point"),
                                                 vector3(y_point, "y_point"), tolerances);
@@ -263,8 +263,8 @@ void bind_apps_teach(py::module_& m) {
         "than min_move_mm to the origin), CollinearPoints, InvalidArgument (bad tolerances), SizeMismatch.");
     m.def(
         "teach_user_frame_four_point",
-        [](const py::handle& x_point, const py::handle& y_point, const py::handle& orient_origin,
-           const py::handle& system_origin, const TeachTolerances& tolerances) {
+        [](const ArrayLike& x_point, const ArrayLike& y_point, const ArrayLike& orient_origin,
+           const ArrayLike& system_origin, const TeachTolerances& tolerances) {
             return teach_user_frame_four_point(vector3(x_point, "x_point"), vector3(y_point, "y_point"),
                                                vector3(orient_origin, "orient_origin"),
                                                vector3(system_origin, "system_origin"), tolerances);

@@ -15,7 +15,7 @@ namespace cellframe::python {
 
 namespace {
 
-DeviceGeometry geometry_from(const py::handle& vertices, const std::vector<std::vector<std::size_t>>& faces) {
+DeviceGeometry geometry_from(const ArrayLike& vertices, const std::vector<std::vector<std::size_t>>& faces) {
     DeviceGeometry g;
     if (!vertices.is_none()) g.vertices = points3(vertices, "vertices");
     g.faces = faces;
@@ -32,7 +32,7 @@ void bind_apps_workcell(py::module_& m) {
              py::arg("faces") = std::vector<std::vector<std::size_t>>{})
         .def_property(
             "vertices", [](const DeviceGeometry& g) { return np_rows3(g.vertices); },
-            [](DeviceGeometry& g, const py::handle& v) { g.vertices = points3(v, "vertices"); })
+            [](DeviceGeometry& g, const ArrayLike& v) { g.vertices = points3(v, "vertices"); })
         .def_readwrite("faces", &DeviceGeometry::faces);
     py::class_<Device>(m, "Device", "A device of the workcell: its name, its frame cell_T_device (B[i]), its geometry.")
         .def_readonly("name", &Device::name)
@@ -99,7 +99,7 @@ void bind_apps_workcell(py::module_& m) {
     const auto unit_x = np_vec3(Eigen::Vector3d::UnitX());
     m.def(
         "surface_tag",
-        [](const py::handle& p, const py::handle& normal, Axis axis, const py::handle& reference) {
+        [](const ArrayLike& p, const ArrayLike& normal, Axis axis, const ArrayLike& reference) {
             return surface_tag(vector3(p, "device_p"), vector3(normal, "normal"), axis,
                                vector3(reference, "reference"));
         },
@@ -108,7 +108,7 @@ void bind_apps_workcell(py::module_& m) {
         "projected onto the surface. Raises NonFinite, InvalidArgument (zero normal).");
     m.def(
         "snap_vertex",
-        [](const DeviceGeometry& g, std::size_t v, const py::handle& R) {
+        [](const DeviceGeometry& g, std::size_t v, const ArrayLike& R) {
             return snap_vertex(g, v, R.is_none() ? Eigen::Matrix3d::Identity() : matrix3(R, "device_R_tag"));
         },
         py::arg("geometry"), py::arg("vertex"), py::arg("device_R_tag") = py::none(),
@@ -116,7 +116,7 @@ void bind_apps_workcell(py::module_& m) {
         "NotRigid.");
     m.def(
         "snap_edge_midpoint",
-        [](const DeviceGeometry& g, std::size_t v0, std::size_t v1, const py::handle& R) {
+        [](const DeviceGeometry& g, std::size_t v0, std::size_t v1, const ArrayLike& R) {
             return snap_edge_midpoint(g, v0, v1,
                                       R.is_none() ? Eigen::Matrix3d::Identity() : matrix3(R, "device_R_tag"));
         },
@@ -124,7 +124,7 @@ void bind_apps_workcell(py::module_& m) {
         "A tag at the midpoint of the edge v0–v1 (consecutive in some face). Raises OutOfRange, NotFound, NotRigid.");
     m.def(
         "snap_polygon_centre",
-        [](const DeviceGeometry& g, std::size_t face, Axis axis, const py::handle& reference) {
+        [](const DeviceGeometry& g, std::size_t face, Axis axis, const ArrayLike& reference) {
             return snap_polygon_centre(g, face, axis, vector3(reference, "reference"));
         },
         py::arg("geometry"), py::arg("face"), py::arg("approach_axis"), py::arg("reference") = unit_x,
@@ -132,7 +132,7 @@ void bind_apps_workcell(py::module_& m) {
         "TooFewInputs, CollinearPoints, InvalidArgument (non-planar).");
     m.def(
         "snap_surface",
-        [](const DeviceGeometry& g, std::size_t face, const py::handle& near, Axis axis, const py::handle& reference) {
+        [](const DeviceGeometry& g, std::size_t face, const ArrayLike& near, Axis axis, const ArrayLike& reference) {
             return snap_surface(g, face, vector3(near, "device_p_near"), axis, vector3(reference, "reference"));
         },
         py::arg("geometry"), py::arg("face"), py::arg("device_p_near"), py::arg("approach_axis"),

@@ -324,7 +324,7 @@ class DeviceCalibration:
 
 class DeviceGeometry:
     """Polygonal geometry of a device in its device frame: vertices (N, 3 mm) and faces as vertex indices, counter-clockwise seen from outside."""
-    def __init__(self, vertices: ArrayLike = ..., faces: list[list[int]] = ...) -> None: ...
+    def __init__(self, vertices: ArrayLike | None = ..., faces: list[list[int]] = ...) -> None: ...
     @property
     def vertices(self) -> NDArray[np.float64]: ...
     @vertices.setter
@@ -1030,7 +1030,7 @@ def apply_tool_offset_condition(point: CartesianPoint, pr: PositionRegister, con
 def apply_vision_offset(vis_T_obj_ref: Pose, find: FindResult, ufcal: int, points: list[CartesianPoint], frames: FrameTable) -> list[CartesianPoint]:
     """Table 6 as a whole for a fixed camera: the find's offset applied as OFFSET CONDITION PR[x], UFRAME[ufcal] to every point, whatever its UF. Raises FindFailed before shifting anything, OutOfRange."""
 
-def calibrate(robot: Robot, joints_deg: ArrayLike, *, device_p: ArrayLike = ..., lengths_mm: ArrayLike = ..., targets: ArrayLike = ..., options: CalibrationOptions = ...) -> Calibration:
+def calibrate(robot: Robot, joints_deg: ArrayLike, *, device_p: ArrayLike | None = ..., lengths_mm: ArrayLike | None = ..., targets: ArrayLike | None = ..., options: CalibrationOptions = ...) -> Calibration:
     """Identifies the robot (chapter §5 steps 1–3) from measured poses: joints_deg (N, 6) as the controller shows them, and either device_p (N, 3), the target measured by a 3D device (tracker, camera) in its frame, or lengths_mm (N,), cable readings (DynaCal). targets (N,) numbers the target of each measurement (default all 0). Levenberg–Marquardt from the nominal model over the identifiable parameters. Returns a Calibration. Raises cellframe.Error: Ambiguous (both or neither measurement kind), SizeMismatch, TooFewInputs (< options.min_poses), NonFinite, InvalidArgument, NotIdentifiable, NotConverged."""
 
 def calibrate_device_frame(cell: Workcell, touches: list[TagTouch], real_frames: FrameTable, options: FitFrameOptions = ...) -> DeviceCalibration:
@@ -1080,7 +1080,7 @@ def convert_tool(point: CartesianPoint, flange_T_flange_moved: Pose, new_utool: 
 def dh_chain_of(robot: Robot, convention: DhConvention = ...) -> DhChain:
     """The DH chain of a robot (same arm, joint conventions and base frame)."""
 
-def evaluate(calibration: Calibration, joints_deg: ArrayLike, *, device_p: ArrayLike = ..., lengths_mm: ArrayLike = ..., targets: ArrayLike = ..., model: ModelChoice = ...) -> AccuracyStats:
+def evaluate(calibration: Calibration, joints_deg: ArrayLike, *, device_p: ArrayLike | None = ..., lengths_mm: ArrayLike | None = ..., targets: ArrayLike | None = ..., model: ModelChoice = ...) -> AccuracyStats:
     """Errors of the identified (or nominal) model on measurements, e.g. validation poses (mm): AccuracyStats. Raises WrongKind (other kind of device than the calibration), NotFound, NonFinite, Ambiguous, SizeMismatch."""
 
 @overload
@@ -1105,7 +1105,7 @@ def frame_offset(base_T_uf_old: Pose, base_T_uf_new: Pose) -> Pose:
 def gripper_camera_offset(base_T_vis: Pose, ref: CameraSnap, found: CameraSnap, flange_T_tool: Pose) -> Pose:
     """The part located in the gripper by a fixed camera (base_T_vis): the shift S in the tool frame for Tool_Offset,PR[x]; every point P taught for the reference grip, shifted to P @ S, puts the found part where the reference part was put."""
 
-def locate_anchor(calibration: Calibration, joints_deg: ArrayLike, lengths_mm: ArrayLike, targets: ArrayLike = ..., length_offset_mm: float | None = ...) -> AnchorFit:
+def locate_anchor(calibration: Calibration, joints_deg: ArrayLike, lengths_mm: ArrayLike, targets: ArrayLike | None = ..., length_offset_mm: float | None = ...) -> AnchorFit:
     """Locates the cable device's fixed point in R from cable readings with the calibrated robot (length offset fitted unless given). Raises TooFewInputs, NotIdentifiable, NonFinite, NotFound, SizeMismatch."""
 
 def locate_fixture(fixture_p_alignment: ArrayLike, base_p_alignment: ArrayLike) -> FrameFit:
@@ -1132,7 +1132,7 @@ def shift_point(point: CartesianPoint, uf_T_uf_moved: Pose) -> CartesianPoint:
 def shift_points(points: list[CartesianPoint], uf_T_uf_moved: Pose) -> list[CartesianPoint]:
     """shift_point for each point of a list."""
 
-def snap_edge_midpoint(geometry: DeviceGeometry, v0: int, v1: int, device_R_tag: ArrayLike = ...) -> Pose:
+def snap_edge_midpoint(geometry: DeviceGeometry, v0: int, v1: int, device_R_tag: ArrayLike | None = ...) -> Pose:
     """A tag at the midpoint of the edge v0–v1 (consecutive in some face). Raises OutOfRange, NotFound, NotRigid."""
 
 def snap_from(base_T_flange: Pose, find: FindResult) -> CameraSnap:
@@ -1144,7 +1144,7 @@ def snap_polygon_centre(geometry: DeviceGeometry, face: int, approach_axis: Axis
 def snap_surface(geometry: DeviceGeometry, face: int, device_p_near: ArrayLike, approach_axis: Axis, reference: ArrayLike = ...) -> Pose:
     """A tag on a face at the projection of device_p_near. Raises as snap_polygon_centre, InvalidArgument (outside the face), NonFinite."""
 
-def snap_vertex(geometry: DeviceGeometry, vertex: int, device_R_tag: ArrayLike = ...) -> Pose:
+def snap_vertex(geometry: DeviceGeometry, vertex: int, device_R_tag: ArrayLike | None = ...) -> Pose:
     """A tag on a vertex with orientation device_R_tag (3, 3; default the device axes). Raises OutOfRange, NotRigid."""
 
 def surface_tag(device_p: ArrayLike, normal: ArrayLike, approach_axis: Axis, reference: ArrayLike = ...) -> Pose:

@@ -94,6 +94,25 @@ inline Eigen::Matrix4d matrix4(const py::handle& obj, const char* what) {
 
 namespace cellframe::python {
 
+/// An argument that takes any array-like value (a numpy array, a list, a tuple) and is checked by
+/// the helpers below; it exists so that signatures and help() read "numpy.typing.ArrayLike"
+/// instead of "handle".
+class ArrayLike : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(ArrayLike, object, [](PyObject*) { return true; })
+};
+
+}  // namespace cellframe::python
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<cellframe::python::ArrayLike> {
+    static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+}  // namespace pybind11::detail
+
+namespace cellframe::python {
+
 /// N rows of `cols` finite numbers from an array of shape (N, cols) or a list of sequences; an
 /// empty list is N = 0. Refuses other shapes (SizeMismatch naming `what`, the shape found and
 /// `meaning`, e.g. "x, y, z in mm"), non-numbers and non-finite values.
