@@ -17,8 +17,11 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/frames.hpp>
 
+#include "opw_textbook.hpp"
+
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -161,5 +164,68 @@ void BM_atan2_cellframe_fast(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_atan2_cellframe_fast);
+
+// ---- all-solution IK against the textbook OPW solver, per arm (issue 17) ------------------------
+// The same 1024 seeded poses per arm (FK of joints uniform in ±180°) for both: the textbook solver
+// of opw_textbook.hpp (the paper's equations, no CONFIG, no limits) and Robot::inverse (CONFIG,
+// limits, joint windows). Arms: opw_kinematics' six parameter sets and six random OPW arms
+// (opw_textbook::comparison_arms). Run interleaved for a fair ratio on a loaded machine:
+//   bench_kinematics_kdl --benchmark_filter=IK_ --benchmark_repetitions=10 \
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+
+struct ArmPoses {
+    opw_textbook::Arm arm;
+    std::vector<cf::Pose> poses;
+    std::vector<Eigen::Matrix3d> R;
+    std::vector<Eigen::Vector3d> p;
+};
+
+const std::vector<ArmPoses>& arm_poses() {
+    static const std::vector<ArmPoses> all = [] {
+        std::vector<ArmPoses> v;
+        unsigned long long seed = 1;
+        for (auto& a : opw_textbook::comparison_arms()) {
+            ArmPoses ap{a, {}, {}, {}};
+            for (const auto& q : opw_textbook::random_joints(1024, 20261215 + seed++)) {
+                const cf::Pose T = ap.arm.robot.forward(q);
+                ap.poses.push_back(T);
+                ap.R.push_back(T.rotation());
+                ap.p.push_back(T.translation());
+            }
+            v.push_back(std::move(ap));
+        }
+        return v;
+    }();
+    return all;
+}
+
+void BM_IK_textbook(benchmark::State& state, std::size_t arm) {
+    const ArmPoses& ap = arm_poses()[arm];
+    opw_textbook::Solutions out;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const std::size_t k = i++ & 1023;
+        opw_textbook::inverse(ap.arm.params, ap.R[k], ap.p[k], out);
+        benchmark::DoNotOptimize(out);
+        benchmark::ClobberMemory();
+    }
+}
+
+void BM_IK_cellframe(benchmark::State& state, std::size_t arm) {
+    const ArmPoses& ap = arm_poses()[arm];
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(ap.arm.robot.inverse(ap.poses[i++ & 1023]));
+    }
+}
+
+const int registered_ik_per_arm = [] {
+    for (std::size_t a = 0; a < arm_poses().size(); ++a) {
+        const std::string& id = arm_poses()[a].arm.id;
+        benchmark::RegisterBenchmark(("IK_textbook/" + id).c_str(), BM_IK_textbook, a);
+        benchmark::RegisterBenchmark(("IK_cellframe/" + id).c_str(), BM_IK_cellframe, a);
+    }
+    return 0;
+}();
 
 }  // namespace

@@ -16,8 +16,11 @@
 /// below 2⁻⁵⁷ of r); then undo the octant: π/2 − a when |y| > |x|, π − a when x < 0, sign of y.
 /// The table holds atan(k/16) rounded to double (computed with 200-bit arithmetic).
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace cellframe::detail {
 
@@ -39,12 +42,20 @@ inline constexpr std::array<double, 17> atan_of_sixteenths{0.0,
                                                            0.7531512809621944,
                                                            0.7853981633974483};
 
+/// `yes` where the mask is all ones, `no` where it is zero: a selection without a branch.
+[[nodiscard]] inline double select_bits(std::uint64_t mask, double yes, double no) noexcept {
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(yes) & mask) |
+                                 (std::bit_cast<std::uint64_t>(no) & ~mask));
+}
+
 /// atan2(y, x) in [−π, π], within 3 ulp; special and extreme inputs exactly as std::atan2.
 [[nodiscard]] inline double atan2_fast(double y, double x) noexcept {
+    // Branch-free except for the rare slow path: IK feeds it angles of every octant at random, and
+    // a mispredicted branch (~15 cycles) costs more than the whole polynomial.
     const double ax = std::abs(x), ay = std::abs(y);
     const bool swap = ay > ax;
-    const double num = swap ? ax : ay;
-    const double den = swap ? ay : ax;
+    const double num = std::min(ax, ay);
+    const double den = std::max(ax, ay);
     // den == 0 (both zero), NaN in either argument (num <= den is false then), infinities and
     // magnitudes where t or 1 + t·c could leave the normal range: the library function. (A NaN
     // reaching the table index would be undefined behaviour.)
@@ -58,8 +69,13 @@ inline constexpr std::array<double, 17> atan_of_sixteenths{0.0,
     double a = atan_of_sixteenths[static_cast<unsigned>(k)] + (r + r * poly);
     constexpr double half_pi_hi = 1.5707963267948966, half_pi_lo = 6.123233995736766e-17;
     constexpr double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
-    if (swap) a = (half_pi_hi - a) + half_pi_lo;
-    if (x < 0.0) a = (pi_hi - a) + pi_lo;
+    // a → (π/2 − a) when swapped, then → (π − a) when x < 0, as selections of constants: the same
+    // operations (and results) as the branches, since 0 + 1·a + 0 is a exactly.
+    // (Bit masks, not ?:, which the compiler turns back into branches.)
+    const std::uint64_t m1 = std::uint64_t{0} - static_cast<std::uint64_t>(swap);
+    a = (select_bits(m1, half_pi_hi, 0.0) + select_bits(m1, -1.0, 1.0) * a) + select_bits(m1, half_pi_lo, 0.0);
+    const std::uint64_t m2 = std::uint64_t{0} - static_cast<std::uint64_t>(x < 0.0);
+    a = (select_bits(m2, pi_hi, 0.0) + select_bits(m2, -1.0, 1.0) * a) + select_bits(m2, pi_lo, 0.0);
     return std::copysign(a, y);
 }
 
