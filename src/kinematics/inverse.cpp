@@ -21,17 +21,20 @@ namespace cellframe {
 
 namespace {
 
-/// wrap_deg for |a| < 1260 (into (−180, 180]) by at most three corrections on each side,
-/// without floor, division or branches: the inner loop of inverse kinematics, whose values are
-/// bounded (|a| ≤ 900 there, see Robot::inverse_impl).
+/// wrap_deg for |a| < 1260 (into (−180, 180]) without floor or division: the inner loop of
+/// inverse kinematics, whose values are bounded (|a| ≤ 900 there, see Robot::inverse_impl). The
+/// turn k is a/360 rounded to the nearest integer by the 1.5·2⁵² trick (round-to-nearest, as
+/// every build of the library uses: no -ffast-math); a − 360·k is exact below 1260, and the two
+/// corrections fire only where a/360 lies within rounding of a half-integer, so their branches
+/// are always predicted (where corrections one after another, k = 0, 1, 2, …, are a coin toss on
+/// random targets). The result is exactly wrap_deg_fast's: both are the exact a − 360·k.
 [[nodiscard]] inline double wrap_deg_small(double a) noexcept {
-    a -= a > 180.0 ? 360.0 : 0.0;
-    a -= a > 180.0 ? 360.0 : 0.0;
-    a -= a > 180.0 ? 360.0 : 0.0;
-    a += a <= -180.0 ? 360.0 : 0.0;
-    a += a <= -180.0 ? 360.0 : 0.0;
-    a += a <= -180.0 ? 360.0 : 0.0;
-    return a;
+    constexpr double round_magic = 6755399441055744.0;  // 1.5·2⁵²: x + it − it rounds x to an integer
+    const double k = (a * (1.0 / 360.0) + round_magic) - round_magic;
+    double r = a - 360.0 * k;
+    if (r > 180.0) [[unlikely]] r -= 360.0;
+    if (r <= -180.0) [[unlikely]] r += 360.0;
+    return r;
 }
 
 }  // namespace
@@ -115,8 +118,10 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
         const double A0 = c1 * R(0, 0) + s1 * R(1, 0), A2 = c1 * R(0, 2) + s1 * R(1, 2);
         const double B0 = -s1 * R(0, 0) + c1 * R(1, 0), B2 = -s1 * R(0, 2) + c1 * R(1, 2);
         const Arm arm = arm_letter(xp);  // the letter rule of config_of, on the same x' (mm)
-        for (int elbow = 0; elbow < 2; ++elbow) {
-            const double sigma = elbow == 0 ? 1.0 : -1.0;
+        // One elbow (sigma = ±1) and its two wrists. Written without data-dependent branches (the
+        // letters, limits and windows by selections and masks), and unrolled by hand: with random
+        // targets every such branch is a coin toss, and a mispredicted one costs ~15 cycles.
+        const auto solve_elbow = [&](double sigma) {
             const double th2 = dir - sigma * gamma_abs;
             const double th3 = sigma * eps_abs - psi3_;
             const double c23 = cdp * cdelta - sigma * sdp * sdelta;
@@ -136,30 +141,39 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
             const double m1 = -s4 * w00 + c4 * w10;
             const double th6 = detail::atan2_fast(m1, w22 * m0 - s5 * w20);
             const Elbow elbow_l = elbow_letter(arm, sigma * sin_eps_abs);  // sin ε of this solution
-            for (int wrist = 0; wrist < 2; ++wrist) {
-                const std::array<double, 6> th = wrist == 0
-                                                     ? std::array<double, 6>{th1, th2, th3, th4, th5, th6}
-                                                     : std::array<double, 6>{th1, th2, th3, th4 + pi, -th5, th6 + pi};
+            // Joint values wrapped into their windows without floor or division: every θ here lies
+            // in [−2π, 2π] (atan2 results, sums or differences of two of them, or one plus π; the
+            // hint is wrapped above), so |ik_scale·θ| ≤ 360 (720 for the coupled J3, two terms) and
+            // with the shift in (−180, 180] the offset from the window centre is at most 900 in
+            // magnitude: inside wrap_deg_small's 1260. J1..J3 are the same for both wrists.
+            double q0 = rep_centre_[0] + wrap_deg_small(ik_scale_[0] * th1 + ik_shift_[0]);
+            double q1 = rep_centre_[1] + wrap_deg_small(ik_scale_[1] * th2 + ik_shift_[1]);
+            double u2 = ik_scale_[2] * th3 + ik_shift_[2];
+            if (model_.mapping.j2_j3_coupled) u2 -= ik_scale_[1] * th2;  // a model constant: predicted
+            double q2 = rep_centre_[2] + wrap_deg_small(u2);
+            const bool arm_ok = (q0 >= lo_[0]) & (q0 <= hi_[0]) & (q1 >= lo_[1]) & (q1 <= hi_[1]) & (q2 >= lo_[2]) &
+                                (q2 <= hi_[2]);
+            const auto emit = [&](double t4, double t5, double t6) {
                 IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
-                // Joint values wrapped into their windows without floor or division: every θ here
-                // lies in [−2π, 2π] (atan2 results, sums or differences of two of them, or one plus
-                // π; the hint is wrapped above), so |ik_scale·θ| ≤ 360 (720 for the coupled J3,
-                // two terms) and with the shift in (−180, 180] the offset from the window centre is
-                // at most 900 in magnitude: inside wrap_deg_small's 1260.
-                Joints q{};
-                for (std::size_t j = 0; j < 6; ++j) q[j] = ik_scale_[j] * th[j] + ik_shift_[j];
-                if (model_.mapping.j2_j3_coupled) q[2] -= ik_scale_[1] * th[1];
-                for (std::size_t j = 0; j < 6; ++j) q[j] = rep_centre_[j] + wrap_deg_small(q[j]);
-                // the flip letter from the J5 value returned, as config_of() does
-                const double j5 = j5_centred_ ? q[4] : detail::wrap_deg_fast(q[4]);
-                s.joints_deg = q;
+                const double q3 = rep_centre_[3] + wrap_deg_small(ik_scale_[3] * t4 + ik_shift_[3]);
+                const double q4 = rep_centre_[4] + wrap_deg_small(ik_scale_[4] * t5 + ik_shift_[4]);
+                const double q5 = rep_centre_[5] + wrap_deg_small(ik_scale_[5] * t6 + ik_shift_[5]);
+                s.joints_deg = {q0, q1, q2, q3, q4, q5};
+                // the flip letter from the J5 value returned, as config_of() does (wrap_deg_small
+                // gives exactly wrap_deg_fast's value below 1260: subtractions of 360 are exact)
+                const double j5 = j5_small_ ? wrap_deg_small(q4) : detail::wrap_deg_fast(q4);
                 s.config.wrist = wrist_letter(j5);
                 s.config.elbow = elbow_l;
                 s.config.arm = arm;
                 s.config.turns = {0, 0, 0};  // every turn joint was wrapped into (−180, 180] above
-                s.within_limits = within_limits(q);
-            }
-        }
+                s.within_limits = arm_ok & (q3 >= lo_[3]) & (q3 <= hi_[3]) & (q4 >= lo_[4]) & (q4 <= hi_[4]) &
+                                  (q5 >= lo_[5]) & (q5 <= hi_[5]);
+            };
+            emit(th4, th5, th6);
+            emit(th4 + pi, -th5, th6 + pi);
+        };
+        solve_elbow(1.0);
+        solve_elbow(-1.0);
     }
     return out;
 }

@@ -136,7 +136,11 @@ Robot::Robot(RobotModel model) : model_(std::move(model)) {
         const double coupled = (j == 2 && model_.mapping.j2_j3_coupled) ? wrap_deg(b[1]) : 0.0;
         ik_shift_[j] = wrap_deg(wrap_deg(b[j]) - coupled - wrap_deg(rep_centre_[j]));
     }
-    j5_centred_ = rep_centre_[4] == 0.0;
+    j5_small_ = std::abs(rep_centre_[4]) < 1000.0;
+    for (std::size_t j = 0; j < 6; ++j) {
+        lo_[j] = model_.limits.min_deg[j] - tol::joint_limit_deg;
+        hi_[j] = model_.limits.max_deg[j] + tol::joint_limit_deg;
+    }
 }
 
 std::array<double, 6> Robot::model_angles_rad(const Joints& q) const noexcept {

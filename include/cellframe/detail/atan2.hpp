@@ -16,7 +16,6 @@
 /// below 2⁻⁵⁷ of r); then undo the octant: π/2 − a when |y| > |x|, π − a when x < 0, sign of y.
 /// The table holds atan(k/16) rounded to double (computed with 200-bit arithmetic).
 
-#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -53,9 +52,10 @@ inline constexpr std::array<double, 17> atan_of_sixteenths{0.0,
     // Branch-free except for the rare slow path: IK feeds it angles of every octant at random, and
     // a mispredicted branch (~15 cycles) costs more than the whole polynomial.
     const double ax = std::abs(x), ay = std::abs(y);
-    const bool swap = ay > ax;
-    const double num = std::min(ax, ay);
-    const double den = std::max(ax, ay);
+    const bool swap = ay > ax;  // false for NaN: then num = ay and den = ax, and the guard sees it
+    const std::uint64_t m1 = std::uint64_t{0} - static_cast<std::uint64_t>(swap);
+    const double num = select_bits(m1, ax, ay);
+    const double den = select_bits(m1, ay, ax);
     // den == 0 (both zero), NaN in either argument (num <= den is false then), infinities and
     // magnitudes where t or 1 + t·c could leave the normal range: the library function. (A NaN
     // reaching the table index would be undefined behaviour.)
@@ -71,8 +71,7 @@ inline constexpr std::array<double, 17> atan_of_sixteenths{0.0,
     constexpr double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
     // a → (π/2 − a) when swapped, then → (π − a) when x < 0, as selections of constants: the same
     // operations (and results) as the branches, since 0 + 1·a + 0 is a exactly.
-    // (Bit masks, not ?:, which the compiler turns back into branches.)
-    const std::uint64_t m1 = std::uint64_t{0} - static_cast<std::uint64_t>(swap);
+    // (Bit masks, not ?: or std::min, which the compiler turns back into branches.)
     a = (select_bits(m1, half_pi_hi, 0.0) + select_bits(m1, -1.0, 1.0) * a) + select_bits(m1, half_pi_lo, 0.0);
     const std::uint64_t m2 = std::uint64_t{0} - static_cast<std::uint64_t>(x < 0.0);
     a = (select_bits(m2, pi_hi, 0.0) + select_bits(m2, -1.0, 1.0) * a) + select_bits(m2, pi_lo, 0.0);

@@ -267,8 +267,8 @@ private:
     // letters for the same joints, exactly at the singularities too (bands: tol::config_*).
     // J5 wrapped into (−180, 180]; within the band of 0 it counts as 0, within it of ±180 as 180.
     [[nodiscard]] Wrist wrist_letter(double j5_wrapped_deg) const noexcept {
-        const bool positive =
-            j5_wrapped_deg > tol::config_wrist_deg || std::abs(j5_wrapped_deg) >= 180.0 - tol::config_wrist_deg;
+        const bool positive =  // | rather than ||: no branch (IK labels random targets)
+            (j5_wrapped_deg > tol::config_wrist_deg) | (std::abs(j5_wrapped_deg) >= 180.0 - tol::config_wrist_deg);
         return (positive == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
     }
     // x' of the wrist centre (mm, along the arm's forward direction from the J1 axis): on the axis
@@ -299,7 +299,9 @@ private:
     // IK's joint values: J_j − rep_centre_j ≡ ik_scale_j·θ_j + ik_shift_j (mod 360°), with J3 also
     // − ik_scale_1·θ2 when coupled; ik_shift_ wrapped exactly into (−180, 180].
     std::array<double, 6> ik_scale_{}, ik_shift_{};
-    bool j5_centred_ = true;  // rep_centre_[4] == 0: IK's J5 is already in (−180, 180]
+    // within_limits' bounds: limits.min_deg − tol::joint_limit_deg, limits.max_deg + tol::joint_limit_deg
+    std::array<double, 6> lo_{}, hi_{};
+    bool j5_small_ = true;  // |rep_centre_[4]| < 1000: IK's J5 values stay below 1260 (wrap_deg_small)
     std::array<double, 6> offset_rad_{};
 };
 
