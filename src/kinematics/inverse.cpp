@@ -32,8 +32,10 @@ namespace {
     constexpr double round_magic = 6755399441055744.0;  // 1.5·2⁵²: x + it − it rounds x to an integer
     const double k = (a * (1.0 / 360.0) + round_magic) - round_magic;
     double r = a - 360.0 * k;
-    if (r > 180.0) [[unlikely]] r -= 360.0;
-    if (r <= -180.0) [[unlikely]] r += 360.0;
+    if (r > 180.0) [[unlikely]]
+        r -= 360.0;
+    if (r <= -180.0) [[unlikely]]
+        r += 360.0;
     return r;
 }
 
@@ -72,7 +74,6 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
     }
     const double n = std::sqrt(n2);
     const double v = C.z() - g.c1;
-    const double two_c2k = 2.0 * g.c2 * k_;
     // θ4 at a wrist singularity, in [−π, π] (std::remainder only when needed: it is slow)
     const double hint = std::abs(theta4_hint) <= pi ? theta4_hint : detail::wrap_pi(theta4_hint);
     double th1_front = 0.0;
@@ -93,17 +94,28 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
         }
         if (shoulder == 0) th1_front = th1;
         const double u = xp - g.a1;
-        double cos_eps = (u * u + v * v - g.c2 * g.c2 - k_ * k_) / two_c2k;
-        if (std::abs(cos_eps) > 1.0 + tol::ik_elbow_cos_slack) continue;
-        cos_eps = std::clamp(cos_eps, -1.0, 1.0);
-        const double sin_eps_abs = std::sqrt(std::max(0.0, 1.0 - cos_eps * cos_eps));
+        // The triangle upper arm c2, effective forearm k, distance d = |J2 → wrist centre|:
+        // cos ε = (d² − c2² − k²)/(2 c2 k), written as 1 + cos ε = (d − |c2−k|)(d + |c2−k|)/(2 c2 k)
+        // and 1 − cos ε = (c2+k − d)(c2+k + d)/(2 c2 k): each accurate to rounding where it is
+        // small (the arm folded or stretched), where 1 − cos² of one cos ε loses half the digits
+        // (an arm folded to 5e-5° of 180° lost 1e-8 mm that way).
+        const double dist = std::sqrt(u * u + v * v);
+        double one_plus = (dist - c2_minus_k_abs_) * (dist + c2_minus_k_abs_) * inv_two_c2k_;
+        double one_minus = (c2_plus_k_ - dist) * (c2_plus_k_ + dist) * inv_two_c2k_;
+        if (one_plus < -tol::ik_elbow_cos_slack || one_minus < -tol::ik_elbow_cos_slack)
+            continue;  // |cos ε| > 1 + slack
+        one_plus = std::max(one_plus, 0.0);
+        one_minus = std::max(one_minus, 0.0);
+        const double cos_eps = 0.5 * (one_plus - one_minus);
+        const double sin_eps_abs = std::sqrt(one_plus * one_minus);
         const double eps_abs = detail::atan2_fast(sin_eps_abs, cos_eps);
         // θ2 = dir − γ: dir is the direction J2 → wrist centre from the vertical, γ the angle of the
-        // effective forearm's end seen from J2 relative to the upper arm, (gx, gy) its components.
-        const double gx = g.c2 + k_ * cos_eps, gy = k_ * sin_eps_abs;
+        // effective forearm's end seen from J2 relative to the upper arm, (gx, gy) its components
+        // (gx = c2 + k cos ε = (c2 − k) + k (1 + cos ε): no cancellation when folded).
+        const double gx = c2_minus_k_ + k_ * one_plus, gy = k_ * sin_eps_abs;
         const double gamma_abs = detail::atan2_fast(gy, gx);
         const double dir = detail::atan2_fast(u, v);
-        const double dist = std::sqrt(u * u + v * v), glen = std::sqrt(gx * gx + gy * gy);
+        const double glen = std::sqrt(gx * gx + gy * gy);
         // cos/sin of (dir − ψ3) and of δ = |ε| − |γ|; θ2 + θ3 = (dir − ψ3) ± δ for the two elbows.
         // (below 1e-100 mm the squares lose precision: the angles' own cos/sin instead)
         const bool dist_ok = dist > 1e-100, glen_ok = glen > 1e-100;
@@ -151,8 +163,8 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
             double u2 = ik_scale_[2] * th3 + ik_shift_[2];
             if (model_.mapping.j2_j3_coupled) u2 -= ik_scale_[1] * th2;  // a model constant: predicted
             double q2 = rep_centre_[2] + wrap_deg_small(u2);
-            const bool arm_ok = (q0 >= lo_[0]) & (q0 <= hi_[0]) & (q1 >= lo_[1]) & (q1 <= hi_[1]) & (q2 >= lo_[2]) &
-                                (q2 <= hi_[2]);
+            const bool arm_ok =
+                (q0 >= lo_[0]) & (q0 <= hi_[0]) & (q1 >= lo_[1]) & (q1 <= hi_[1]) & (q2 >= lo_[2]) & (q2 <= hi_[2]);
             const auto emit = [&](double t4, double t5, double t6) {
                 IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
                 const double q3 = rep_centre_[3] + wrap_deg_small(ik_scale_[3] * t4 + ik_shift_[3]);

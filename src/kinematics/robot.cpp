@@ -119,6 +119,10 @@ Robot::Robot(RobotModel model) : model_(std::move(model)) {
     psi3_ = std::atan2(g.a2, g.c3);
     cos_psi3_ = g.c3 / k_;
     sin_psi3_ = g.a2 / k_;
+    c2_plus_k_ = g.c2 + k_;
+    c2_minus_k_ = g.c2 - k_;
+    c2_minus_k_abs_ = std::abs(c2_minus_k_);
+    inv_two_c2k_ = 1.0 / (2.0 * g.c2 * k_);
     for (std::size_t j = 0; j < 6; ++j) {
         const auto& turns = model_.config_convention.turn_joints;
         const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();

@@ -76,8 +76,8 @@ inline void inverse(const Params& P, const Eigen::Matrix3d& R, const Eigen::Vect
         const double sn1 = std::sin(t1[i]), cs1 = std::cos(t1[i]);
         const double s23 = std::sin(t2[i] + t3[i]), c23 = std::cos(t2[i] + t3[i]);
         const double m = R(0, 2) * s23 * cs1 + R(1, 2) * s23 * sn1 + R(2, 2) * c23;
-        const double t4 = std::atan2(R(1, 2) * cs1 - R(0, 2) * sn1,
-                                     R(0, 2) * c23 * cs1 + R(1, 2) * c23 * sn1 - R(2, 2) * s23);
+        const double t4 =
+            std::atan2(R(1, 2) * cs1 - R(0, 2) * sn1, R(0, 2) * c23 * cs1 + R(1, 2) * c23 * sn1 - R(2, 2) * s23);
         const double t5 = std::atan2(std::sqrt(1.0 - m * m), m);
         const double t6 = std::atan2(R(0, 1) * s23 * cs1 + R(1, 1) * s23 * sn1 + R(2, 1) * c23,
                                      -R(0, 0) * s23 * cs1 - R(1, 0) * s23 * sn1 - R(2, 0) * c23);
@@ -139,8 +139,8 @@ struct Arm {
 [[nodiscard]] inline std::vector<Arm> opw_project_arms() {
     constexpr double h = std::numbers::pi / 2.0;
     std::vector<Arm> arms;
-    arms.push_back(opw_arm("irb2400", "ABB IRB2400-10", {0.100, -0.135, 0.0, 0.615, 0.705, 0.755, 0.085}, {0, 0, -h, 0, 0, 0},
-                           {1, 1, 1, 1, 1, 1}));
+    arms.push_back(opw_arm("irb2400", "ABB IRB2400-10", {0.100, -0.135, 0.0, 0.615, 0.705, 0.755, 0.085},
+                           {0, 0, -h, 0, 0, 0}, {1, 1, 1, 1, 1, 1}));
     arms.push_back(opw_arm("irb2600", "ABB IRB2600-12/1.65", {0.150, -0.115, 0.0, 0.445, 0.700, 0.795, 0.085},
                            {0, 0, -h, 0, 0, 0}, {1, 1, 1, 1, 1, 1}));
     arms.push_back(opw_arm("irb4600", "ABB IRB4600-60/2.05", {0.175, -0.175, 0.0, 0.495, 0.900, 0.960, 0.135},
@@ -163,8 +163,8 @@ struct Arm {
     for (std::size_t a = 0; a < n; ++a) {
         cellframe::RobotModel m;
         m.name = "random OPW arm " + std::to_string(a + 1);
-        m.geometry = {U(0, 400),    U(-300, 300), a % 2 == 1 ? U(-200, 200) : 0.0, U(200, 900),
-                      U(300, 1200), U(300, 1300), U(50, 300)};
+        m.geometry = {U(0, 400),    U(-300, 300), a % 2 == 1 ? U(-200, 200) : 0.0, U(200, 900), U(300, 1200),
+                      U(300, 1300), U(50, 300)};
         for (std::size_t i = 0; i < 6; ++i) {
             m.mapping.offset_deg[i] = U(-180, 180);
             m.mapping.sign[i] = U(0, 1) < 0.5 ? -1 : 1;

@@ -294,6 +294,8 @@ private:
     double k_ = 0.0;                          // |forearm vector| = hypot(a2, c3)
     double psi3_ = 0.0;                       // atan2(a2, c3)
     double cos_psi3_ = 1.0, sin_psi3_ = 0.0;  // c3 / k, a2 / k
+    // the elbow triangle's constants: c2 + k, c2 − k, |c2 − k|, 1 / (2 c2 k)
+    double c2_plus_k_ = 0.0, c2_minus_k_ = 0.0, c2_minus_k_abs_ = 0.0, inv_two_c2k_ = 0.0;
     // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre.
     std::array<double, 6> rep_centre_{};
     // IK's joint values: J_j − rep_centre_j ≡ ik_scale_j·θ_j + ik_shift_j (mod 360°), with J3 also
