@@ -707,6 +707,105 @@ TEST(Singularity, WristCentreWithinRoundingOfTheJ1AxisGivesFiniteExactSolutions)
     }
 }
 
+// ---- batches -----------------------------------------------------------------------------------
+
+// inverse_batch gives, pose by pose, exactly inverse()'s solutions in the documented layout, with
+// unreachable poses at count 0, zeros in the unused slots (also after a batch with more solutions),
+// and no reallocation when the result is reused for a batch no larger.
+TEST(Kinematics, InverseBatchIsInverseOfEachPoseInTheDocumentedLayout) {
+    cf::RobotModel m = cf::robots::fanuc_lrmate_200id().model();
+    m.geometry.b = 25.0;  // an offset arm with narrow limits: every flag and count occurs
+    m.limits.min_deg = {-120, -80, -100, -150, -100, -200};
+    m.limits.max_deg = {150, 120, 200, 150, 110, 250};
+    for (const cf::Robot& robot : {cf::robots::fanuc_lrmate_200id(), cf::Robot(m)}) {
+        std::mt19937_64 rng(cf::testing::default_seed + 3);
+        std::vector<cf::Pose> poses;
+        for (int i = 0; i < 3000; ++i) {
+            if (i % 10 == 7) {
+                poses.push_back(cf::Pose::from_translation(Eigen::Vector3d(5000.0, 0.0, 0.0)));  // out of reach
+            } else {
+                poses.push_back(robot.forward(random_joints(robot, rng)));
+            }
+        }
+        cf::IkBatchResult out;
+        robot.inverse_batch(poses, out);
+        ASSERT_EQ(out.size(), poses.size());
+        ASSERT_EQ(out.joints_deg.size(), poses.size() * 8 * 6);
+        ASSERT_EQ(out.config.size(), poses.size() * 8);
+        ASSERT_EQ(out.within_limits.size(), poses.size() * 8);
+        int unreachable = 0, outside = 0;
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const cf::IkSolutions one = robot.inverse(poses[i]);
+            ASSERT_EQ(out.count[i], one.size()) << robot.name() << " pose " << i;
+            unreachable += one.empty() ? 1 : 0;
+            for (std::size_t k = 0; k < 8; ++k) {
+                const std::size_t slot = 8 * i + k;
+                for (std::size_t j = 0; j < 6; ++j) {
+                    const double expected = k < one.size() ? one[k].joints_deg[j] : 0.0;
+                    ASSERT_EQ(out.joints_deg[slot * 6 + j], expected) << robot.name() << " pose " << i << " slot " << k;
+                }
+                ASSERT_EQ(out.config[slot], k < one.size() ? one[k].config : cf::Config{});
+                ASSERT_EQ(out.within_limits[slot], k < one.size() && one[k].within_limits ? 1 : 0);
+                if (k < one.size()) {
+                    const cf::IkSolution s = out.solution(i, k);
+                    ASSERT_EQ(s.joints_deg, one[k].joints_deg);
+                    ASSERT_EQ(s.config, one[k].config);
+                    ASSERT_EQ(s.within_limits, one[k].within_limits);
+                    outside += one[k].within_limits ? 0 : 1;
+                }
+            }
+        }
+        EXPECT_EQ(unreachable, 300);
+        if (robot.model().geometry.b != 0.0) {
+            EXPECT_GT(outside, 1000);
+        }
+        // reused for a smaller batch of unreachable poses: no reallocation, stale slots zeroed
+        const double* data = out.joints_deg.data();
+        const std::vector<cf::Pose> far(100, cf::Pose::from_translation(Eigen::Vector3d(0.0, 0.0, 9000.0)));
+        robot.inverse_batch(far, out);
+        EXPECT_EQ(out.joints_deg.data(), data);
+        ASSERT_EQ(out.size(), 100u);
+        for (std::size_t i = 0; i < 100; ++i) ASSERT_EQ(out.count[i], 0);
+        for (double v : out.joints_deg) ASSERT_EQ(v, 0.0);
+        robot.inverse_batch({}, out);
+        EXPECT_EQ(out.size(), 0u);
+    }
+}
+
+TEST(Kinematics, ForwardBatchIsForwardOfEachJointSet) {
+    const cf::Robot robot = cf::robots::fanuc_m10ia();
+    std::mt19937_64 rng(cf::testing::default_seed + 4);
+    std::vector<Joints> q(500);
+    for (auto& j : q) j = random_joints(robot, rng);
+    std::vector<cf::Pose> T(q.size());
+    robot.forward_batch(q, T);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const cf::Pose one = robot.forward(q[i]);
+        ASSERT_TRUE(T[i].rotation() == one.rotation() && T[i].translation() == one.translation()) << i;
+    }
+}
+
+TEST(Kinematics, BatchErrorsNameThePoseOrJointSet) {
+    const cf::Robot robot = cf::robots::fanuc_lrmate_200id();
+    std::vector<Joints> q(3, Joints{});
+    std::vector<cf::Pose> T(2);
+    EXPECT_CELLFRAME_ERROR(robot.forward_batch(q, T), ErrorCode::SizeMismatch,
+                           {"3 joint sets but room for 2 poses", "one output pose per joint set"});
+    T.resize(3);
+    q[2][4] = std::nan("");
+    EXPECT_CELLFRAME_ERROR(robot.forward_batch(q, T), ErrorCode::NonFinite, {"forward_batch: joint set 2: J5 is NaN"});
+    q[2][4] = 2e6;
+    EXPECT_CELLFRAME_ERROR(robot.forward_batch(q, T), ErrorCode::OutOfRange, {"joint set 2: J5", "plausibility"});
+    const cf::Pose far = cf::Pose::from_translation(Eigen::Vector3d(9e5, 0, 0));
+    const std::vector<cf::Pose> poses{robot.forward({}), far * far};  // a product beyond 1e6 mm
+    cf::IkBatchResult out;
+    EXPECT_CELLFRAME_ERROR(robot.inverse_batch(poses, out), ErrorCode::OutOfRange, {"target 1", "of the batch"});
+    robot.inverse_batch(std::vector<cf::Pose>{robot.forward({})}, out);
+    EXPECT_CELLFRAME_ERROR((void)out.solution(0, 8), ErrorCode::OutOfRange,
+                           {"solution(0, 8)", "1 poses and pose 0 has 8 solutions"});
+    EXPECT_CELLFRAME_ERROR((void)out.solution(1, 0), ErrorCode::OutOfRange, {"solution(1, 0)", "has 1 poses"});
+}
+
 INSTANTIATE_TEST_SUITE_P(Presets, KinematicsPreset, ::testing::ValuesIn(cf::testing::presets),
                          [](const ::testing::TestParamInfo<Preset>& param_info) {
                              return std::string(param_info.param.name);

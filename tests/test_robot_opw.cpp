@@ -55,8 +55,8 @@ std::vector<cf::Robot> property_arms() {
         cf::RobotModel m = a.robot.model();
         m.name += " (coupled, moved foot)";
         m.mapping.j2_j3_coupled = true;
-        m.base_T_foot = cf::Pose::from_xyzwpr({U(-500, 500), U(-500, 500), U(-900, 0), U(-180, 180), U(-90, 90),
-                                               U(-180, 180)});
+        m.base_T_foot =
+            cf::Pose::from_xyzwpr({U(-500, 500), U(-500, 500), U(-900, 0), U(-180, 180), U(-90, 90), U(-180, 180)});
         if (robots.size() % 2 == 1) m.config_convention.turn_joints = {3, 4, 5};
         robots.emplace_back(m);
     }

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -41,6 +42,33 @@ namespace {
 
 }  // namespace
 
+// Where inverse_into puts each solution: an IkSolutions, or the pose's slots of an IkBatchResult.
+struct Robot::SolutionsSink {
+    IkSolutions& out;
+    void add(const Joints& q, Wrist w, Elbow e, Arm a, bool within) const noexcept {
+        IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
+        s.joints_deg = q;
+        s.config.wrist = w;
+        s.config.elbow = e;
+        s.config.arm = a;
+        s.config.turns = {0, 0, 0};  // every turn joint is wrapped into (−180, 180]
+        s.within_limits = within;
+    }
+};
+
+struct Robot::BatchSink {
+    double* joints;        // 8 × 6 values of this pose
+    Config* config;        // 8
+    std::uint8_t* within;  // 8
+    std::uint8_t count = 0;
+    void add(const Joints& q, Wrist w, Elbow e, Arm a, bool ok) noexcept {
+        std::copy(q.begin(), q.end(), joints + 6 * count);
+        config[count] = Config{w, e, a, {0, 0, 0}};
+        within[count] = static_cast<std::uint8_t>(ok);
+        ++count;
+    }
+};
+
 IkSolutions Robot::inverse(const Pose& base_T_flange) const { return inverse_impl(base_T_flange, 0.0); }
 
 IkSolutions Robot::inverse(const Pose& base_T_flange, const Joints& seed_deg) const {
@@ -49,11 +77,59 @@ IkSolutions Robot::inverse(const Pose& base_T_flange, const Joints& seed_deg) co
 }
 
 IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) const {
+    IkSolutions out;
+    SolutionsSink sink{out};
+    inverse_into(base_T_flange, theta4_hint, sink);
+    return out;
+}
+
+void Robot::inverse_batch(std::span<const Pose> base_T_flange, IkBatchResult& out) const {
+    const std::size_t n = base_T_flange.size();
+    // resize only allocates when the result grows: a result reused for batches of the same size
+    // allocates nothing
+    out.joints_deg.resize(n * IkBatchResult::slots * 6);
+    out.config.resize(n * IkBatchResult::slots);
+    out.within_limits.resize(n * IkBatchResult::slots);
+    out.count.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!detail::plausible_lengths(base_T_flange[i].translation())) [[unlikely]] {
+            detail::fail_lengths(detail::message("the inverse-kinematics target ", i, " (base_T_flange) of the batch"),
+                                 base_T_flange[i].translation().data(), 3);
+        }
+        BatchSink sink{out.joints_deg.data() + i * IkBatchResult::slots * 6,
+                       out.config.data() + i * IkBatchResult::slots,
+                       out.within_limits.data() + i * IkBatchResult::slots};
+        inverse_into(base_T_flange[i], 0.0, sink);
+        out.count[i] = sink.count;
+        // the unused slots: zeros, never stale values of an earlier batch
+        std::fill(sink.joints + 6 * sink.count, sink.joints + 6 * IkBatchResult::slots, 0.0);
+        std::fill(sink.config + sink.count, sink.config + IkBatchResult::slots, Config{});
+        std::fill(sink.within + sink.count, sink.within + IkBatchResult::slots, std::uint8_t{0});
+    }
+}
+
+IkSolution IkBatchResult::solution(std::size_t pose, std::size_t k) const {
+    if (pose >= count.size() || k >= count[pose]) {
+        detail::fail(ErrorCode::OutOfRange, "IkBatchResult::solution(", pose, ", ", k, "): the batch has ",
+                     count.size(), " poses",
+                     pose < count.size() ? detail::message(" and pose ", pose, " has ", int{count[pose]}, " solutions")
+                                         : std::string(),
+                     ": ask for a pose below size() and a solution below count[pose]");
+    }
+    IkSolution s;
+    const std::size_t slot = pose * slots + k;
+    std::copy_n(joints_deg.begin() + static_cast<std::ptrdiff_t>(slot * 6), 6, s.joints_deg.begin());
+    s.config = config[slot];
+    s.within_limits = within_limits[slot] != 0;
+    return s;
+}
+
+template <class Sink>
+void Robot::inverse_into(const Pose& base_T_flange, double theta4_hint, Sink& out) const {
     // Speed matters here (docs/performance.md): 19 atan2 per pose for b = 0 (20 otherwise), with
     // detail::atan2_fast (≤ 3 ulp), and no sin/cos. cos/sin of θ1 and of θ2+θ3 follow from the
     // geometry by the angle-sum identities; the second elbow and shoulder solutions reuse the
     // first's angles (ε → −ε, γ → −γ, θ1 → θ1 + π).
-    IkSolutions out;
     // A Pose is finite and rigid by construction; only a product of poses can lie beyond the
     // plausibility limit (whose squares would overflow far out): refused, never NaN solutions.
     if (!detail::plausible_lengths(base_T_flange.translation())) [[unlikely]] {
@@ -69,7 +145,7 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
     if (n2 < 0.0) {
         // inside the cylinder of radius |b| around J1: no shoulder angle exists, except within
         // rounding of its surface (the shoulder singularity of an offset arm), which is on it
-        if (n2 < -tol::ik_shoulder_slack * (g.b * g.b)) return out;
+        if (n2 < -tol::ik_shoulder_slack * (g.b * g.b)) return;
         n2 = 0.0;
     }
     const double n = std::sqrt(n2);
@@ -166,20 +242,15 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
             const bool arm_ok =
                 (q0 >= lo_[0]) & (q0 <= hi_[0]) & (q1 >= lo_[1]) & (q1 <= hi_[1]) & (q2 >= lo_[2]) & (q2 <= hi_[2]);
             const auto emit = [&](double t4, double t5, double t6) {
-                IkSolution& s = out.append_unchecked();  // at most 2 × 2 × 2 = 8 solutions
                 const double q3 = rep_centre_[3] + wrap_deg_small(ik_scale_[3] * t4 + ik_shift_[3]);
                 const double q4 = rep_centre_[4] + wrap_deg_small(ik_scale_[4] * t5 + ik_shift_[4]);
                 const double q5 = rep_centre_[5] + wrap_deg_small(ik_scale_[5] * t6 + ik_shift_[5]);
-                s.joints_deg = {q0, q1, q2, q3, q4, q5};
                 // the flip letter from the J5 value returned, as config_of() does (wrap_deg_small
-                // gives exactly wrap_deg_fast's value below 1260: subtractions of 360 are exact)
+                // gives exactly wrap_deg_fast's value below 1260: both are the exact a − 360·k)
                 const double j5 = j5_small_ ? wrap_deg_small(q4) : detail::wrap_deg_fast(q4);
-                s.config.wrist = wrist_letter(j5);
-                s.config.elbow = elbow_l;
-                s.config.arm = arm;
-                s.config.turns = {0, 0, 0};  // every turn joint was wrapped into (−180, 180] above
-                s.within_limits = arm_ok & (q3 >= lo_[3]) & (q3 <= hi_[3]) & (q4 >= lo_[4]) & (q4 <= hi_[4]) &
-                                  (q5 >= lo_[5]) & (q5 <= hi_[5]);
+                const bool within = arm_ok & (q3 >= lo_[3]) & (q3 <= hi_[3]) & (q4 >= lo_[4]) & (q4 <= hi_[4]) &
+                                    (q5 >= lo_[5]) & (q5 <= hi_[5]);
+                out.add(Joints{q0, q1, q2, q3, q4, q5}, wrist_letter(j5), elbow_l, arm, within);
             };
             emit(th4, th5, th6);
             emit(th4 + pi, -th5, th6 + pi);
@@ -187,7 +258,6 @@ IkSolutions Robot::inverse_impl(const Pose& base_T_flange, double theta4_hint) c
         solve_elbow(1.0);
         solve_elbow(-1.0);
     }
-    return out;
 }
 
 std::string Robot::reach_message(const Pose& base_T_flange) const {

@@ -186,6 +186,22 @@ Pose Robot::forward(const Joints& q_deg) const {
     return model_.base_T_foot * detail::make_pose_unchecked(R, p);  // foot_T_flange: rigid by construction
 }
 
+void Robot::forward_batch(std::span<const Joints> q_deg, std::span<Pose> base_T_flange) const {
+    if (q_deg.size() != base_T_flange.size()) {
+        detail::fail(ErrorCode::SizeMismatch, "forward_batch: ", q_deg.size(), " joint sets but room for ",
+                     base_T_flange.size(), " poses: give one output pose per joint set");
+    }
+    for (std::size_t i = 0; i < q_deg.size(); ++i) {
+        const Joints& q = q_deg[i];
+        if (!(detail::plausible_angle(q[0]) && detail::plausible_angle(q[1]) && detail::plausible_angle(q[2]) &&
+              detail::plausible_angle(q[3]) && detail::plausible_angle(q[4]) && detail::plausible_angle(q[5])))
+            [[unlikely]] {
+            detail::require_joint_values(q, detail::message("forward_batch: joint set ", i, ":"));
+        }
+        base_T_flange[i] = forward(q);
+    }
+}
+
 Eigen::Vector3d Robot::wrist_center(const Joints& q_deg) const {
     check_joints(q_deg, "wrist_center:");
     const auto th = model_angles(model_.mapping, offset_rad_, q_deg);

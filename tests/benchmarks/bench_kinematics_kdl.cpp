@@ -20,6 +20,7 @@
 #include "opw_textbook.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <utility>
@@ -224,6 +225,64 @@ const int registered_ik_per_arm = [] {
         const std::string& id = arm_poses()[a].arm.id;
         benchmark::RegisterBenchmark(("IK_textbook/" + id).c_str(), BM_IK_textbook, a);
         benchmark::RegisterBenchmark(("IK_cellframe/" + id).c_str(), BM_IK_cellframe, a);
+    }
+    return 0;
+}();
+
+// ---- batches: Robot::inverse_batch / forward_batch against the per-pose loop (1024 poses) -------
+// items_per_second = poses per second; the time per iteration is that of 1024 poses.
+
+void BM_IK_loop_1024(benchmark::State& state, std::size_t arm) {
+    const ArmPoses& ap = arm_poses()[arm];
+    std::vector<cf::IkSolutions> out(ap.poses.size());
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < ap.poses.size(); ++i) out[i] = ap.arm.robot.inverse(ap.poses[i]);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1024);
+}
+
+void BM_IK_batch_1024(benchmark::State& state, std::size_t arm) {
+    const ArmPoses& ap = arm_poses()[arm];
+    cf::IkBatchResult out;
+    for (auto _ : state) {
+        ap.arm.robot.inverse_batch(ap.poses, out);
+        benchmark::DoNotOptimize(out.joints_deg.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1024);
+}
+
+void BM_FK_loop_1024(benchmark::State& state) {
+    const auto qs = random_joint_sets(1024);
+    std::vector<cf::Pose> out(qs.size());
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < qs.size(); ++i) out[i] = robot().forward(qs[i]);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1024);
+}
+BENCHMARK(BM_FK_loop_1024);
+
+void BM_FK_batch_1024(benchmark::State& state) {
+    const auto qs = random_joint_sets(1024);
+    std::vector<cf::Pose> out(qs.size());
+    for (auto _ : state) {
+        robot().forward_batch(qs, out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1024);
+}
+BENCHMARK(BM_FK_batch_1024);
+
+const int registered_batches = [] {
+    for (std::size_t a : {std::size_t{0}, std::size_t{11}}) {  // IRB2400 and random arm 6
+        const std::string& id = arm_poses()[a].arm.id;
+        benchmark::RegisterBenchmark(("IK_loop_1024/" + id).c_str(), BM_IK_loop_1024, a);
+        benchmark::RegisterBenchmark(("IK_batch_1024/" + id).c_str(), BM_IK_batch_1024, a);
     }
     return 0;
 }();

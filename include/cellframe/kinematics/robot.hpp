@@ -18,9 +18,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cellframe/core/pose.hpp"
 #include "cellframe/core/tolerances.hpp"
@@ -114,6 +116,33 @@ private:
     std::size_t count_ = 0;
 };
 
+/// The solutions of a batch of poses (Robot::inverse_batch), in contiguous arrays with 8 slots per
+/// pose, ready to be viewed as arrays (NumPy: joints_deg as shape (n, 8, 6)):
+///
+///   | array           | size  | element [...]                                                   |
+///   |-----------------|-------|-----------------------------------------------------------------|
+///   | `count`         | n     | [i]: number of solutions of pose i, 0 (unreachable) … 8          |
+///   | `joints_deg`    | n·8·6 | [(8·i + k)·6 + j]: joint j (J1..J6, degrees) of solution k      |
+///   | `config`        | n·8   | [8·i + k]: CONFIG of solution k (turns 0, as Robot::inverse)    |
+///   | `within_limits` | n·8   | [8·i + k]: 1 when every joint is within the limits, else 0      |
+///
+/// Solution k < count[i] of pose i is exactly inverse(pose i)[k] (same order, values, CONFIG and
+/// flag); slots k ≥ count[i] hold zeros. Reuse one result for many batches: its arrays only
+/// allocate when a batch is larger than every earlier one.
+struct IkBatchResult {
+    static constexpr std::size_t slots = 8;  ///< solution slots per pose
+    std::vector<double> joints_deg;
+    std::vector<Config> config;
+    std::vector<std::uint8_t> within_limits;
+    std::vector<std::uint8_t> count;
+
+    /// Number of poses.
+    [[nodiscard]] std::size_t size() const noexcept { return count.size(); }
+    /// Solution k of pose i as an IkSolution. Throws Error(OutOfRange) for i ≥ size() or
+    /// k ≥ count[i].
+    [[nodiscard]] IkSolution solution(std::size_t pose, std::size_t k) const;
+};
+
 /// Distances of a joint set to the three singularities of the OPW arm.
 struct SingularityDistances {
     double wrist_deg = 0.0;    ///< |J5| to the nearest of 0°/180° (J4 and J6 axes aligned)
@@ -187,6 +216,18 @@ public:
     /// does not choose or reorder them: see solve_nearest for that). Throws Error(NonFinite) or
     /// Error(OutOfRange) for a seed beyond ±tol::max_angle_deg, Error(OutOfRange) as inverse().
     [[nodiscard]] IkSolutions inverse(const Pose& base_T_flange, const Joints& seed_deg) const;
+
+    /// Forward kinematics of many joint sets: base_T_flange[i] = forward(q_deg[i]), into storage the
+    /// caller provides (no allocation). Throws Error(SizeMismatch) when the spans differ in length,
+    /// Error(NonFinite) or Error(OutOfRange) naming the joint set and joint, as forward().
+    void forward_batch(std::span<const Joints> q_deg, std::span<Pose> base_T_flange) const;
+
+    /// Inverse kinematics of many poses: for pose i the solutions of inverse(base_T_flange[i]), in
+    /// the contiguous arrays of `out` (layout at IkBatchResult), resized to the batch; nothing is
+    /// allocated per pose, and nothing at all when `out` already held a batch this large. An
+    /// unreachable pose has count 0. Throws Error(OutOfRange) naming the pose for a target beyond
+    /// ±tol::max_length_mm (as inverse()); `out` is then partly filled.
+    void inverse_batch(std::span<const Pose> base_T_flange, IkBatchResult& out) const;
 
     /// FANUC CONFIG of a joint set. The one mapping table (docs/kinematics.md, "CONFIG"):
     ///
@@ -287,6 +328,12 @@ private:
     // Inverse kinematics (src/kinematics/inverse.cpp) with θ4 at a wrist singularity given
     // (radians, any finite value).
     [[nodiscard]] IkSolutions inverse_impl(const Pose& base_T_flange, double theta4_hint_rad) const;
+    // The solver itself, for both outputs (an IkSolutions, a batch's slots): sink.add(q, letters,
+    // within_limits) for each solution. Defined and instantiated in inverse.cpp only.
+    struct SolutionsSink;
+    struct BatchSink;
+    template <class Sink>
+    void inverse_into(const Pose& base_T_flange, double theta4_hint_rad, Sink& sink) const;
     [[nodiscard]] std::string reach_message(const Pose& base_T_flange) const;
 
     RobotModel model_;
