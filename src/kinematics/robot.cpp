@@ -119,6 +119,10 @@ Robot::Robot(RobotModel model) : model_(std::move(model)) {
     psi3_ = std::atan2(g.a2, g.c3);
     cos_psi3_ = g.c3 / k_;
     sin_psi3_ = g.a2 / k_;
+    c2_plus_k_ = g.c2 + k_;
+    c2_minus_k_ = g.c2 - k_;
+    c2_minus_k_abs_ = std::abs(c2_minus_k_);
+    inv_two_c2k_ = 1.0 / (2.0 * g.c2 * k_);
     for (std::size_t j = 0; j < 6; ++j) {
         const auto& turns = model_.config_convention.turn_joints;
         const bool turn = std::find(turns.begin(), turns.end(), static_cast<int>(j)) != turns.end();
@@ -136,7 +140,11 @@ Robot::Robot(RobotModel model) : model_(std::move(model)) {
         const double coupled = (j == 2 && model_.mapping.j2_j3_coupled) ? wrap_deg(b[1]) : 0.0;
         ik_shift_[j] = wrap_deg(wrap_deg(b[j]) - coupled - wrap_deg(rep_centre_[j]));
     }
-    j5_centred_ = rep_centre_[4] == 0.0;
+    j5_small_ = std::abs(rep_centre_[4]) < 1000.0;
+    for (std::size_t j = 0; j < 6; ++j) {
+        lo_[j] = model_.limits.min_deg[j] - tol::joint_limit_deg;
+        hi_[j] = model_.limits.max_deg[j] + tol::joint_limit_deg;
+    }
 }
 
 std::array<double, 6> Robot::model_angles_rad(const Joints& q) const noexcept {
@@ -176,6 +184,22 @@ Pose Robot::forward(const Joints& q_deg) const {
     const Eigen::Matrix3d R = R0c * Rw;
     const Eigen::Vector3d p = C + g.c4 * R.col(2);
     return model_.base_T_foot * detail::make_pose_unchecked(R, p);  // foot_T_flange: rigid by construction
+}
+
+void Robot::forward_batch(std::span<const Joints> q_deg, std::span<Pose> base_T_flange) const {
+    if (q_deg.size() != base_T_flange.size()) {
+        detail::fail(ErrorCode::SizeMismatch, "forward_batch: ", q_deg.size(), " joint sets but room for ",
+                     base_T_flange.size(), " poses: give one output pose per joint set");
+    }
+    for (std::size_t i = 0; i < q_deg.size(); ++i) {
+        const Joints& q = q_deg[i];
+        if (!(detail::plausible_angle(q[0]) && detail::plausible_angle(q[1]) && detail::plausible_angle(q[2]) &&
+              detail::plausible_angle(q[3]) && detail::plausible_angle(q[4]) && detail::plausible_angle(q[5])))
+            [[unlikely]] {
+            detail::require_joint_values(q, detail::message("forward_batch: joint set ", i, ":"));
+        }
+        base_T_flange[i] = forward(q);
+    }
 }
 
 Eigen::Vector3d Robot::wrist_center(const Joints& q_deg) const {

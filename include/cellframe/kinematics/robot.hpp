@@ -18,9 +18,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cellframe/core/pose.hpp"
 #include "cellframe/core/tolerances.hpp"
@@ -114,6 +116,33 @@ private:
     std::size_t count_ = 0;
 };
 
+/// The solutions of a batch of poses (Robot::inverse_batch), in contiguous arrays with 8 slots per
+/// pose, ready to be viewed as arrays (NumPy: joints_deg as shape (n, 8, 6)):
+///
+///   | array           | size  | element [...]                                                   |
+///   |-----------------|-------|-----------------------------------------------------------------|
+///   | `count`         | n     | [i]: number of solutions of pose i, 0 (unreachable) … 8          |
+///   | `joints_deg`    | n·8·6 | [(8·i + k)·6 + j]: joint j (J1..J6, degrees) of solution k      |
+///   | `config`        | n·8   | [8·i + k]: CONFIG of solution k (turns 0, as Robot::inverse)    |
+///   | `within_limits` | n·8   | [8·i + k]: 1 when every joint is within the limits, else 0      |
+///
+/// Solution k < count[i] of pose i is exactly inverse(pose i)[k] (same order, values, CONFIG and
+/// flag); slots k ≥ count[i] hold zeros. Reuse one result for many batches: its arrays only
+/// allocate when a batch is larger than every earlier one.
+struct IkBatchResult {
+    static constexpr std::size_t slots = 8;  ///< solution slots per pose
+    std::vector<double> joints_deg;
+    std::vector<Config> config;
+    std::vector<std::uint8_t> within_limits;
+    std::vector<std::uint8_t> count;
+
+    /// Number of poses.
+    [[nodiscard]] std::size_t size() const noexcept { return count.size(); }
+    /// Solution k of pose i as an IkSolution. Throws Error(OutOfRange) for i ≥ size() or
+    /// k ≥ count[i].
+    [[nodiscard]] IkSolution solution(std::size_t pose, std::size_t k) const;
+};
+
 /// Distances of a joint set to the three singularities of the OPW arm.
 struct SingularityDistances {
     double wrist_deg = 0.0;    ///< |J5| to the nearest of 0°/180° (J4 and J6 axes aligned)
@@ -187,6 +216,18 @@ public:
     /// does not choose or reorder them: see solve_nearest for that). Throws Error(NonFinite) or
     /// Error(OutOfRange) for a seed beyond ±tol::max_angle_deg, Error(OutOfRange) as inverse().
     [[nodiscard]] IkSolutions inverse(const Pose& base_T_flange, const Joints& seed_deg) const;
+
+    /// Forward kinematics of many joint sets: base_T_flange[i] = forward(q_deg[i]), into storage the
+    /// caller provides (no allocation). Throws Error(SizeMismatch) when the spans differ in length,
+    /// Error(NonFinite) or Error(OutOfRange) naming the joint set and joint, as forward().
+    void forward_batch(std::span<const Joints> q_deg, std::span<Pose> base_T_flange) const;
+
+    /// Inverse kinematics of many poses: for pose i the solutions of inverse(base_T_flange[i]), in
+    /// the contiguous arrays of `out` (layout at IkBatchResult), resized to the batch; nothing is
+    /// allocated per pose, and nothing at all when `out` already held a batch this large. An
+    /// unreachable pose has count 0. Throws Error(OutOfRange) naming the pose for a target beyond
+    /// ±tol::max_length_mm (as inverse()); `out` is then partly filled.
+    void inverse_batch(std::span<const Pose> base_T_flange, IkBatchResult& out) const;
 
     /// FANUC CONFIG of a joint set. The one mapping table (docs/kinematics.md, "CONFIG"):
     ///
@@ -267,8 +308,8 @@ private:
     // letters for the same joints, exactly at the singularities too (bands: tol::config_*).
     // J5 wrapped into (−180, 180]; within the band of 0 it counts as 0, within it of ±180 as 180.
     [[nodiscard]] Wrist wrist_letter(double j5_wrapped_deg) const noexcept {
-        const bool positive =
-            j5_wrapped_deg > tol::config_wrist_deg || std::abs(j5_wrapped_deg) >= 180.0 - tol::config_wrist_deg;
+        const bool positive =  // | rather than ||: no branch (IK labels random targets)
+            (j5_wrapped_deg > tol::config_wrist_deg) | (std::abs(j5_wrapped_deg) >= 180.0 - tol::config_wrist_deg);
         return (positive == model_.config_convention.flip_when_j5_positive) ? Wrist::Flip : Wrist::NoFlip;
     }
     // x' of the wrist centre (mm, along the arm's forward direction from the J1 axis): on the axis
@@ -287,6 +328,12 @@ private:
     // Inverse kinematics (src/kinematics/inverse.cpp) with θ4 at a wrist singularity given
     // (radians, any finite value).
     [[nodiscard]] IkSolutions inverse_impl(const Pose& base_T_flange, double theta4_hint_rad) const;
+    // The solver itself, for both outputs (an IkSolutions, a batch's slots): sink.add(q, letters,
+    // within_limits) for each solution. Defined and instantiated in inverse.cpp only.
+    struct SolutionsSink;
+    struct BatchSink;
+    template <class Sink>
+    void inverse_into(const Pose& base_T_flange, double theta4_hint_rad, Sink& sink) const;
     [[nodiscard]] std::string reach_message(const Pose& base_T_flange) const;
 
     RobotModel model_;
@@ -294,12 +341,16 @@ private:
     double k_ = 0.0;                          // |forearm vector| = hypot(a2, c3)
     double psi3_ = 0.0;                       // atan2(a2, c3)
     double cos_psi3_ = 1.0, sin_psi3_ = 0.0;  // c3 / k, a2 / k
+    // the elbow triangle's constants: c2 + k, c2 − k, |c2 − k|, 1 / (2 c2 k)
+    double c2_plus_k_ = 0.0, c2_minus_k_ = 0.0, c2_minus_k_abs_ = 0.0, inv_two_c2k_ = 0.0;
     // IK wraps joint j into rep_centre_[j] ± 180: 0 for turn joints, else the limit range's centre.
     std::array<double, 6> rep_centre_{};
     // IK's joint values: J_j − rep_centre_j ≡ ik_scale_j·θ_j + ik_shift_j (mod 360°), with J3 also
     // − ik_scale_1·θ2 when coupled; ik_shift_ wrapped exactly into (−180, 180].
     std::array<double, 6> ik_scale_{}, ik_shift_{};
-    bool j5_centred_ = true;  // rep_centre_[4] == 0: IK's J5 is already in (−180, 180]
+    // within_limits' bounds: limits.min_deg − tol::joint_limit_deg, limits.max_deg + tol::joint_limit_deg
+    std::array<double, 6> lo_{}, hi_{};
+    bool j5_small_ = true;  // |rep_centre_[4]| < 1000: IK's J5 values stay below 1260 (wrap_deg_small)
     std::array<double, 6> offset_rad_{};
 };
 
