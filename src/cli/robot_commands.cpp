@@ -164,7 +164,7 @@ void run_robot_show(const std::string& value, bool as_json) {
     const Robot robot = load_robot(value, "robot show");
     const RobotModel& m = robot.model();
     if (as_json) {
-        print_json(robot_model_json(m));  // exactly a model file: `robot show X --json > X.json` reads back
+        std::cout << robot_to_json(m);  // exactly a model file: `robot show X --json > X.json` reads back
         return;
     }
     const auto row = [](const char* label, const auto& a, int decimals) {

@@ -85,7 +85,7 @@ cf_expect(r RC 0 OUT "J1 = 1.000 deg is beyond its upper limit 0.500")
 # a bad field is named
 file(WRITE ${WORK}/bad.json "{\"preset\": \"m10ia\", \"config\": {\"turn_joints\": [1, 4, 7]}}")
 cf_run(r fk --robot bad.json 0,0,0,0,0,0)
-cf_expect(r RC 2 ERR "bad.json: config.turn_joints[2] is 7: the joints whose turns CONFIG holds are numbered 1 to 6")
+cf_expect(r RC 2 ERR "bad.json:1:54: config.turn_joints[2] is 7: the joints whose turns CONFIG holds are numbered 1 to 6")
 file(WRITE ${WORK}/typo.json "{\"preset\": \"m10ia\", \"limit\": {}}")
 cf_run(r fk --robot typo.json 0,0,0,0,0,0)
 cf_expect(r RC 2 ERR "has the key \"limit\", which is not one of")
