@@ -31,6 +31,7 @@
 #include "cellframe/kinematics/motion.hpp"
 #include "cellframe/kinematics/representation.hpp"
 #include "cellframe/kinematics/robot.hpp"
+#include "cellframe/kinematics/robot_file.hpp"
 #include "cellframe/kinematics/robots.hpp"
 
 // calibration: identification, pose planning, compensation, robot-to-robot transfer

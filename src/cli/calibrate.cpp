@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -319,9 +320,57 @@ struct PlanOptions {
     std::string device = "tracker";
     std::string anchor;
     std::string out;
+    std::string ls;
     bool force = false;
     bool json = false;
 };
+
+/// The program name of `--ls FILE`: its stem in capitals, which must be a FANUC program name.
+std::string plan_program_name(const std::string& file) {
+    std::string name = std::filesystem::path(file).stem().string();
+    for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    const bool ok = !name.empty() && name.size() <= 36 && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                    name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+    if (!ok) {
+        throw UsageError(message("--ls ", file, ": the program is named after the file, and '", printable(name),
+                                 "' is not a FANUC program name (a letter, then letters, digits or '_', up to 36): "
+                                 "name the file so, e.g. --ls CAL_POSES.ls"));
+    }
+    return name;
+}
+
+/// The poses as a FANUC joint program: UF 0 and UT 0 selected (the frame numbers of its points),
+/// then one joint move at 10 % with FINE (the robot stops at each pose for the measurement) per
+/// pose C1, C2, ...; the points as joint values to the controller's 3 decimals.
+std::string plan_ls_text(const std::string& name, const std::vector<Joints>& poses) {
+    std::ostringstream os;
+    os << "/PROG  " << name
+       << "\n/ATTR\nCOMMENT\t\t= \"cellframe calibrate plan\";\nDEFAULT_GROUP\t= 1,*,*,*,*;\n/MN\n";
+    int line = 1;
+    const auto mn = [&](const std::string& text) {
+        std::string n = std::to_string(line++);
+        os << std::string(n.size() < 4 ? 4 - n.size() : 0, ' ') << n << ":" << text << "\n";
+    };
+    mn("  UFRAME_NUM=0 ;");
+    mn("  UTOOL_NUM=0 ;");
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        mn("J P[" + std::to_string(i + 1) + ":C" + std::to_string(i + 1) + "] 10% FINE    ;");
+    }
+    os << "/POS\n";
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Joints& q = poses[i];
+        os << "P[" << i + 1 << ":\"C" << i + 1 << "\"]{\n   GP1:\n\tUF : 0, UT : 0,\t\n";
+        for (std::size_t k = 0; k < 6; ++k) {
+            os << "\tJ" << k + 1 << "=" << fanuc::format_ls_field(q[k]) << " deg"
+               << (k == 5   ? "\n"
+                   : k == 2 ? ",\n"
+                            : ",");
+        }
+        os << "};\n";
+    }
+    os << "/END\n";
+    return os.str();
+}
 
 /// Candidate joint sets: uniform in a calibration range within the robot's limits (J5 10° or
 /// more from the wrist singularity, either sign).
@@ -374,6 +423,28 @@ void run_plan(const PlanOptions& o) {
                                  ": give more candidates or fewer poses"));
     }
     const std::filesystem::path out(o.out);
+    std::string ls_name;
+    std::filesystem::path ls_out;
+    if (!o.ls.empty()) {
+        // checked before the work, so that a refusal costs nothing and nothing is written
+        ls_name = plan_program_name(o.ls);
+        ls_out = o.ls;
+        std::error_code ec;
+        if (!o.out.empty() && (o.out == o.ls || std::filesystem::equivalent(o.out, o.ls, ec))) {
+            throw UsageError(message("-o and --ls name the same file ", o.ls, ": give two names"));
+        }
+        const fanuc::OutputTarget t = fanuc::inspect_output(ls_out);
+        if (t.kind == fanuc::OutputTarget::Kind::Directory || t.kind == fanuc::OutputTarget::Kind::Other ||
+            t.kind == fanuc::OutputTarget::Kind::DanglingLink) {
+            throw UsageError(message("--ls ", o.ls, ": it is ", t.kind_name, ": give the name of a regular file"));
+        }
+        if (t.kind == fanuc::OutputTarget::Kind::Regular && !o.force) {
+            throw UsageError(message("--ls ", o.ls, " exists: give --force to replace it, or another name"));
+        }
+    }
+    if (!o.out.empty() && !o.force && fanuc::inspect_output(out).kind == fanuc::OutputTarget::Kind::Regular) {
+        throw UsageError(message("-o ", o.out, " exists: give --force to replace it, or another name"));
+    }
     Progress progress;
     progress.stage("choosing " + std::to_string(o.count) + " poses of " + std::to_string(o.candidates));
     const std::vector<Joints> cands = candidate_poses(robot, o.candidates, o.seed);
@@ -391,6 +462,14 @@ void run_plan(const PlanOptions& o) {
             csv += "C" + std::to_string(i + 1) + "," + joints_csv(poses[i]) + "\n";
         write_text_file(out, csv, o.force, "-o");
     }
+    if (!o.ls.empty()) {
+        // parsed first: the text is a program the library reads (and writes back byte for byte)
+        const fanuc::Program prog = fanuc::parse_ls(plan_ls_text(ls_name, poses), o.ls);
+        OutputOptions oo;
+        oo.out = o.ls;
+        oo.force = o.force;
+        (void)write_program(prog, ls_out, oo);
+    }
     if (o.json) {
         json j = {{"command", "calibrate plan"},
                   {"robot", utf8(robot.name())},
@@ -405,6 +484,7 @@ void run_plan(const PlanOptions& o) {
         j["not_excited"] = plan.not_excited;
         j["warnings"] = to_json(plan.warnings);
         j["output"] = o.out.empty() ? json(nullptr) : json(o.out);
+        j["ls"] = o.ls.empty() ? json(nullptr) : json(o.ls);
         print_json(j);
         return;
     }
@@ -433,6 +513,10 @@ void run_plan(const PlanOptions& o) {
     for (const Warning& w : plan.warnings)
         std::cout << "  warning (" << to_string(w.kind) << "): " << w.message << "\n";
     if (!o.out.empty()) std::cout << "Written to " << o.out << " (measure each pose, then 'cellframe calibrate').\n";
+    if (!o.ls.empty()) {
+        std::cout << "Written to " << o.ls << " (program " << ls_name << ": J moves to C1..C" << poses.size()
+                  << " at 10 % FINE in UF 0, UT 0; run it, measuring at each pose).\n";
+    }
 }
 
 // ---- calibrate ---------------------------------------------------------------------------------
@@ -669,9 +753,15 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     plan->add_option("--device", po->device, "tracker (default) or cable")->type_name("tracker|cable");
     plan->add_option("--anchor", po->anchor, "cable: the fixed point in R, roughly (mm)")->type_name("X,Y,Z");
     plan->add_option("-o,--output", po->out, "Write the poses as CSV name,j1,...,j6")->type_name("POSES.csv");
+    plan->add_option("--ls", po->ls,
+                     "Write the poses also as a FANUC joint program (J P[i] 10% FINE, points C1..Cn; the program "
+                     "is named after the file)")
+        ->type_name("PROG.ls");
     plan->add_flag("--force", po->force, "Replace an existing output file");
     plan->add_flag("--json", po->json, "Print JSON (full double precision)");
-    plan->footer("Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");
+    plan->footer(
+        "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv\n"
+        "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv --ls CAL_POSES.ls");
     plan->callback([po, &action] { action = [po] { run_plan(*po); }; });
 }
 
