@@ -135,7 +135,8 @@ TEST(RobotFile, AnyModelRoundTripsNumbersExactly) {
 // ---- what a file may leave out -------------------------------------------------------------------
 
 TEST(RobotFile, AFileStartsFromAPresetAndChangesSomeFields) {
-    const cf::Robot r = cf::robot_from_json(R"({"preset": "m10ia", "limits": {"max_deg": [90, 160, 264, 190, 190, 360]}})");
+    const cf::Robot r =
+        cf::robot_from_json(R"({"preset": "m10ia", "limits": {"max_deg": [90, 160, 264, 190, 190, 360]}})");
     cf::RobotModel want = cf::robots::fanuc_m10ia().model();
     want.limits.max_deg[0] = 90;
     expect_same_model(r.model(), want);
@@ -147,7 +148,8 @@ TEST(RobotFile, AFileStartsFromAPresetAndChangesSomeFields) {
     const cf::Robot lr = cf::robots::fanuc_lrmate_200id();
     EXPECT_POSE_NEAR(g.forward({10, 20, -30, 40, -50, 60}), lr.forward({10, 20, -30, 40, -50, 60}), 1e-12, 1e-12);
     // a byte order mark, CRLF line ends and \u escapes are JSON too
-    const cf::Robot b = cf::robot_from_json("\xEF\xBB\xBF{\"preset\": \"m10ia\",\r\n \"name\": \"Cell \\u00e9 \\ud83e\\udd16\"}\r\n");
+    const cf::Robot b =
+        cf::robot_from_json("\xEF\xBB\xBF{\"preset\": \"m10ia\",\r\n \"name\": \"Cell \\u00e9 \\ud83e\\udd16\"}\r\n");
     EXPECT_EQ(b.name(), "Cell \xC3\xA9 \xF0\x9F\xA4\x96");
 }
 
@@ -165,67 +167,90 @@ TEST(RobotFile, EveryBadFieldIsRefusedWithItsName) {
         {"", ErrorCode::ParseError, {"model:1:1:", "empty file"}},
         {R"({"preset": "m10ia",})", ErrorCode::ParseError, {"model:1:20:", "expected a key in double quotes", "'}'"}},
         {R"({"preset": "m10ia"} {})", ErrorCode::ParseError, {"model:1:21:", "the file holds one object"}},
-        {"{\"preset\": \"m10ia\",\n  \"name\": \"a\",\n  \"name\": \"b\"}", ErrorCode::ParseError,
+        {"{\"preset\": \"m10ia\",\n  \"name\": \"a\",\n  \"name\": \"b\"}",
+         ErrorCode::ParseError,
          {"model:3:3:", "the key \"name\" is given twice", "first at line 2"}},
         {R"({"preset": "m10ia", "max_speed_deg_s": [01, 2, 3, 4, 5, 6]})", ErrorCode::ParseError, {"leading zeros"}},
         {R"({"preset": "m10ia", "name": "a)", ErrorCode::ParseError, {"no closing", "cut short"}},
         {"{\"preset\": \"m10ia\", \"name\": \"\xFF\"}", ErrorCode::ParseError, {"not UTF-8"}},
-        {R"({"preset": "m10ia", "base_T_foot": [1e999, 0, 0, 0, 0, 0]})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "base_T_foot": [1e999, 0, 0, 0, 0, 0]})",
+         ErrorCode::ParseError,
          {"1e999", "beyond the range of a double"}},
         {R"([1, 2])", ErrorCode::ParseError, {"model:1:1:", "the model must be an object, found an array of 2 values"}},
         // the model
-        {R"({"preset": "m10ia", "limit": {}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "limit": {}})",
+         ErrorCode::ParseError,
          {"model:1:30:", "has the key \"limit\", which is not one of", "limits", "check its spelling"}},
         {R"({"name": "x"})", ErrorCode::ParseError, {"neither \"preset\" nor \"geometry\"", "lrmate200id"}},
         {R"({"preset": "m20ia"})", ErrorCode::ParseError, {"model:1:12:", "preset is \"m20ia\", not one of", "m10ia"}},
         {R"({"preset": 3})", ErrorCode::ParseError, {"preset must be a string, found 3"}},
         {R"({"preset": "m10ia", "name": 5})", ErrorCode::ParseError, {"name must be a string, found 5"}},
-        {R"({"preset": "m10ia", "format": "urdf"})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "format": "urdf"})",
+         ErrorCode::InvalidArgument,
          {"format is \"urdf\"", "cellframe-robot"}},
         {R"({"preset": "m10ia", "version": 2})", ErrorCode::InvalidArgument, {"version is 2", "reads version 1"}},
         // geometry
-        {R"({"geometry": {"a1": 50, "a2": -35, "b": 0, "c1": 330, "c2": 330, "c4": 80}})", ErrorCode::ParseError,
+        {R"({"geometry": {"a1": 50, "a2": -35, "b": 0, "c1": 330, "c2": 330, "c4": 80}})",
+         ErrorCode::ParseError,
          {"geometry lacks \"c3\" (mm)"}},
-        {R"({"preset": "m10ia", "geometry": {"c2": "330"}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "geometry": {"c2": "330"}})",
+         ErrorCode::ParseError,
          {"model:1:40:", "geometry.c2 must be a number (mm), found the string \"330\""}},
-        {R"({"preset": "m10ia", "geometry": {"c2": -330}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "geometry": {"c2": -330}})",
+         ErrorCode::InvalidArgument,
          {"geometry.c2 is -330", "must be positive"}},
-        {R"({"preset": "m10ia", "geometry": {"a1": 2e6}})", ErrorCode::OutOfRange,
+        {R"({"preset": "m10ia", "geometry": {"a1": 2e6}})",
+         ErrorCode::OutOfRange,
          {"geometry.a1 is 2e6, beyond the plausible", "check the value and its unit"}},
         {R"({"preset": "m10ia", "geometry": {"a0": 1}})", ErrorCode::ParseError, {"geometry has the key \"a0\""}},
-        {R"({"preset": "m10ia", "geometry": {"a2": 0, "c3": 0}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "geometry": {"a2": 0, "c3": 0}})",
+         ErrorCode::InvalidArgument,
          {"model: ", "a2 = c3 = 0"}},
         // mapping
-        {R"({"preset": "m10ia", "mapping": {"offset_deg": [1, 2]}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "mapping": {"offset_deg": [1, 2]}})",
+         ErrorCode::ParseError,
          {"mapping.offset_deg must be an array of 6 numbers (deg), found an array of 2 values"}},
-        {R"({"preset": "m10ia", "mapping": {"sign": [1, 1, 0, 1, 1, 1]}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "mapping": {"sign": [1, 1, 0, 1, 1, 1]}})",
+         ErrorCode::InvalidArgument,
          {"mapping.sign[2] is 0", "1 or -1", "J3"}},
-        {R"({"preset": "m10ia", "mapping": {"sign": [1, 1, -2, 1, 1, 1]}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "mapping": {"sign": [1, 1, -2, 1, 1, 1]}})",
+         ErrorCode::InvalidArgument,
          {"mapping.sign[2] is -2"}},
-        {R"({"preset": "m10ia", "mapping": {"j2_j3_coupled": "yes"}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "mapping": {"j2_j3_coupled": "yes"}})",
+         ErrorCode::ParseError,
          {"mapping.j2_j3_coupled must be true or false, found the string \"yes\""}},
         // limits, speeds, accelerations
-        {R"({"preset": "m10ia", "limits": {"max_deg": [180, -100, 264, 190, 190, 360]}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "limits": {"max_deg": [180, -100, 264, 190, 190, 360]}})",
+         ErrorCode::InvalidArgument,
          {"limits.max_deg[1] gives J2 the limits -90 to -100 deg", "must not exceed"}},
-        {R"({"preset": "m10ia", "limits": {"min_deg": [0, 0, 0, 0, 0, "x"]}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "limits": {"min_deg": [0, 0, 0, 0, 0, "x"]}})",
+         ErrorCode::ParseError,
          {"limits.min_deg[5] must be a number (deg)"}},
-        {R"({"preset": "m10ia", "max_speed_deg_s": [210, 190, 210, 0, 400, 600]})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "max_speed_deg_s": [210, 190, 210, 0, 400, 600]})",
+         ErrorCode::InvalidArgument,
          {"max_speed_deg_s[3] is 0", "J4's maximum must be positive"}},
-        {R"({"preset": "m10ia", "max_accel_deg_s2": {"j1": 1}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "max_accel_deg_s2": {"j1": 1}})",
+         ErrorCode::ParseError,
          {"max_accel_deg_s2 must be an array of 6 numbers (deg/s^2), found an object"}},
         // base_T_foot
-        {R"({"preset": "m10ia", "base_T_foot": [0, 0, -450, 0, 0]})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "base_T_foot": [0, 0, -450, 0, 0]})",
+         ErrorCode::ParseError,
          {"base_T_foot must be an array of 6 numbers X, Y, Z (mm), W, P, R (deg), found an array of 5 values"}},
-        {R"({"preset": "m10ia", "base_T_foot": [0, 0, -450, 0, 0, true]})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "base_T_foot": [0, 0, -450, 0, 0, true]})",
+         ErrorCode::ParseError,
          {"base_T_foot[5] must be a number (deg), found true"}},
         // config
-        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4, 7]}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4, 7]}})",
+         ErrorCode::InvalidArgument,
          {"config.turn_joints[2] is 7: the joints whose turns CONFIG holds are numbered 1 to 6"}},
-        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4.5, 6]}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4.5, 6]}})",
+         ErrorCode::ParseError,
          {"config.turn_joints[1] must be an integer", "found 4.5"}},
-        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4, 1]}})", ErrorCode::InvalidArgument,
+        {R"({"preset": "m10ia", "config": {"turn_joints": [1, 4, 1]}})",
+         ErrorCode::InvalidArgument,
          {"config.turn_joints[2] is 1, as config.turn_joints[0]"}},
-        {R"({"preset": "m10ia", "config": {"flip_when_j5_positive": 1}})", ErrorCode::ParseError,
+        {R"({"preset": "m10ia", "config": {"flip_when_j5_positive": 1}})",
+         ErrorCode::ParseError,
          {"config.flip_when_j5_positive must be true or false, found 1"}},
     };
     for (const BadCase& c : cases) {
@@ -241,8 +266,9 @@ TEST(RobotFile, EveryBadFieldIsRefusedWithItsName) {
         }
     }
     // the line and column of a field on a later line; nesting far beyond a model file
-    EXPECT_CELLFRAME_ERROR((void)cf::robot_from_json("{\n  \"preset\": \"m10ia\",\n  \"geometry\": {\"c2\": 0}\n}", "cell.json"),
-                           ErrorCode::InvalidArgument, {"cell.json:3:22: geometry.c2 is 0"});
+    EXPECT_CELLFRAME_ERROR(
+        (void)cf::robot_from_json("{\n  \"preset\": \"m10ia\",\n  \"geometry\": {\"c2\": 0}\n}", "cell.json"),
+        ErrorCode::InvalidArgument, {"cell.json:3:22: geometry.c2 is 0"});
     EXPECT_CELLFRAME_ERROR((void)cf::robot_from_json(std::string(100000, '[')), ErrorCode::ParseError,
                            {"nest more than 64 deep"});
 }
@@ -293,8 +319,8 @@ TEST(RobotFile, AModelFileOfANonFanucArm) {
     // J1 90°: the arm points along +Y; J2 independent of J3: J2 alone tilts the forearm with it
     EXPECT_VEC_NEAR(abb.forward({90, 0, 0, 0, 0, 0}).translation(), Eigen::Vector3d(0, 940, 1455), 1e-9);
     const cf::Pose j2 = abb.forward({0, 30, 0, 0, 0, 0});
-    EXPECT_VEC_NEAR(j2.rotation().col(2), Eigen::Vector3d(std::cos(std::numbers::pi / 6), 0, -std::sin(std::numbers::pi / 6)),
-                    1e-12);
+    EXPECT_VEC_NEAR(j2.rotation().col(2),
+                    Eigen::Vector3d(std::cos(std::numbers::pi / 6), 0, -std::sin(std::numbers::pi / 6)), 1e-12);
     // J3 positive moves the forearm down
     EXPECT_LT(abb.forward({0, 0, 10, 0, 0, 0}).translation().z(), 1455.0);
     // FK → IK → FK over seeded joints; and it round-trips through robot_to_json

@@ -531,6 +531,35 @@ struct CalibrateOptions {
     bool json = false;
 };
 
+/// The targets of a file with a target column (0-based; empty for a file without one): each an
+/// integer 1..max_targets, and every number from 1 to the highest measured at least once.
+std::vector<std::size_t> target_numbers(const CsvFile& csv, const std::string& file) {
+    if (csv.kind != CsvKind::JointsTargetPoint && csv.kind != CsvKind::JointsTargetLength) return {};
+    constexpr double max_targets = 100;
+    std::vector<std::size_t> out;
+    std::vector<bool> seen;
+    const std::vector<std::string> names = row_names(csv.rows);
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const double t = csv.rows[i].values[6];
+        if (!(t >= 1 && t <= max_targets) || t != std::floor(t)) {
+            fail(ErrorCode::ParseError, file, ":", csv.rows[i].line, ": ", printable(names[i]), " has target ", t,
+                 ": the target column numbers the targets 1, 2, 3, ... (at most ", max_targets,
+                 "): give each row the number of the target measured");
+        }
+        const auto k = static_cast<std::size_t>(t) - 1;
+        if (seen.size() <= k) seen.resize(k + 1, false);
+        seen[k] = true;
+        out.push_back(k);
+    }
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+        if (!seen[k]) {
+            fail(ErrorCode::InvalidArgument, file, ": no row measures target ", k + 1, " but target ", seen.size(),
+                 " is measured: number the targets 1 to ", seen.size(), " without gaps");
+        }
+    }
+    return out;
+}
+
 void run_calibrate(const CalibrateOptions& o) {
     const Robot robot = load_robot(o.robot);
     std::vector<CsvLayout> layouts;
@@ -538,9 +567,13 @@ void run_calibrate(const CalibrateOptions& o) {
     const MeasurementKind want = any ? MeasurementKind::Position : parse_device(o.device);
     if (any || want == MeasurementKind::Position) layouts.push_back({CsvKind::JointsPoint, true});
     if (any || want == MeasurementKind::CableLength) layouts.push_back({CsvKind::JointsLength, true});
-    const std::string help = any                                 ? "j1,...,j6,mx,my,mz or j1,...,j6,length"
-                             : want == MeasurementKind::Position ? "j1,...,j6,mx,my,mz"
-                                                                 : "j1,...,j6,length";
+    // several targets: the target column must be named (a header line)
+    if (any || want == MeasurementKind::Position) layouts.push_back({CsvKind::JointsTargetPoint, false});
+    if (any || want == MeasurementKind::CableLength) layouts.push_back({CsvKind::JointsTargetLength, false});
+    const std::string help = any ? "j1,...,j6,mx,my,mz or j1,...,j6,length, with a column target before mx or length "
+                                   "for several targets"
+                             : want == MeasurementKind::Position ? "j1,...,j6,mx,my,mz or j1,...,j6,target,mx,my,mz"
+                                                                 : "j1,...,j6,length or j1,...,j6,target,length";
     if (!o.out.empty()) {
         const fanuc::OutputTarget t = fanuc::inspect_output(o.out);
         if (t.kind == fanuc::OutputTarget::Kind::Regular && !o.force) {
@@ -548,26 +581,34 @@ void run_calibrate(const CalibrateOptions& o) {
         }
     }
     const CsvFile csv = read_csv(o.file, layouts, "calibrate", help);
-    const MeasurementKind kind =
-        csv.kind == CsvKind::JointsPoint ? MeasurementKind::Position : MeasurementKind::CableLength;
+    const bool point_kind = csv.kind == CsvKind::JointsPoint || csv.kind == CsvKind::JointsTargetPoint;
+    const MeasurementKind kind = point_kind ? MeasurementKind::Position : MeasurementKind::CableLength;
+    const std::vector<std::size_t> targets = target_numbers(csv, o.file);
+    const std::size_t n_targets = targets.empty() ? 1 : *std::max_element(targets.begin(), targets.end()) + 1;
+    const std::size_t first_value = targets.empty() ? 6 : 7;  // mx or length
     CalibrationOptions opt;
     opt.min_poses = o.min_poses;
     Progress progress;
-    progress.stage("identifying the " + robot.name() + " from " + std::to_string(csv.rows.size()) + " poses");
+    progress.stage("identifying the " + robot.name() + " from " + std::to_string(csv.rows.size()) + " measurements");
     auto joints_of = [&](const CsvRow& r) {
         Joints q{};
         for (std::size_t i = 0; i < 6; ++i) q[i] = r.values[i];
         return q;
     };
     Calibration cal;
+    const auto target_of = [&](std::size_t i) { return targets.empty() ? std::size_t{0} : targets[i]; };
     if (kind == MeasurementKind::Position) {
         std::vector<PointMeasurement> data;
-        for (const CsvRow& r : csv.rows)
-            data.push_back({joints_of(r), Eigen::Vector3d(r.values[6], r.values[7], r.values[8]), 0});
+        for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+            const auto& v = csv.rows[i].values;
+            data.push_back({joints_of(csv.rows[i]),
+                            Eigen::Vector3d(v[first_value], v[first_value + 1], v[first_value + 2]), target_of(i)});
+        }
         cal = calibrate(robot, data, opt);
     } else {
         std::vector<CableMeasurement> data;
-        for (const CsvRow& r : csv.rows) data.push_back({joints_of(r), r.values[6], 0});
+        for (std::size_t i = 0; i < csv.rows.size(); ++i)
+            data.push_back({joints_of(csv.rows[i]), csv.rows[i].values[first_value], target_of(i)});
         cal = calibrate(robot, data, opt);
     }
     progress.done();
@@ -576,11 +617,8 @@ void run_calibrate(const CalibrateOptions& o) {
     const std::vector<std::string> names = row_names(csv.rows);
 
     if (o.json) {
-        json j = {{"command", "calibrate"},
-                  {"input", o.file},
-                  {"robot", utf8(robot.name())},
-                  {"device", device_name(kind)},
-                  {"poses", csv.rows.size()}};
+        json j = {{"command", "calibrate"},      {"input", o.file},          {"robot", utf8(robot.name())},
+                  {"device", device_name(kind)}, {"poses", csv.rows.size()}, {"targets", n_targets}};
         j["before"] = {{"mean_mm", cal.nominal.stats.mean_mm},
                        {"rms_mm", cal.nominal.stats.rms_mm},
                        {"max_mm", cal.nominal.stats.max_mm}};
@@ -600,8 +638,9 @@ void run_calibrate(const CalibrateOptions& o) {
         return;
     }
     std::cout << "Calibration of a " << printable(robot.name()) << " from " << csv.rows.size() << " "
-              << (kind == MeasurementKind::Position ? "measured positions" : "cable lengths") << " ("
-              << printable(o.file) << ")\n";
+              << (kind == MeasurementKind::Position ? "measured positions" : "cable lengths");
+    if (n_targets > 1) std::cout << " of " << n_targets << " targets";
+    std::cout << " (" << printable(o.file) << ")\n";
     std::cout << "  accuracy over the measurements (mm)      mean      rms      max\n";
     std::cout << "    before (nominal model, fitted frames) " << num_w(cal.nominal.stats.mean_mm, 8) << " "
               << num_w(cal.nominal.stats.rms_mm, 8) << " " << num_w(cal.nominal.stats.max_mm, 8) << "\n";
@@ -625,6 +664,14 @@ void run_calibrate(const CalibrateOptions& o) {
         std::cout << "    " << pad(p.name, 18) << " " << to_string(p.status) << ": " << printable(p.reason) << "\n";
     }
     for (const Warning& w : cal.warnings) std::cout << "  warning (" << to_string(w.kind) << "): " << w.message << "\n";
+    if (n_targets > 1) {
+        std::cout << "  targets on the flange (mm)           x           y           z\n";
+        for (std::size_t t = 0; t < cal.flange_p_targets.size(); ++t) {
+            const Eigen::Vector3d& p = cal.flange_p_targets[t];
+            std::cout << "    target " << pad(std::to_string(t + 1), 18) << num_w(p.x(), 12, 4) << num_w(p.y(), 12, 4)
+                      << num_w(p.z(), 12, 4) << "\n";
+        }
+    }
     if (!o.out.empty()) std::cout << "Written to " << o.out << " (use it with --calibration).\n";
 }
 
@@ -693,6 +740,10 @@ void run_compensate(const CompensateOptions& o) {
               << printable(robot.name()) << " (" << printable(o.calibration)
               << "): each Cartesian point gets the value the controller's nominal model turns into the joints "
                  "the real robot needs\n";
+    if (cal.flange_p_targets.size() > 1) {
+        std::cout << "  (the calibration's " << cal.flange_p_targets.size()
+                  << " targets served the identification only: each point's TCP is its tool, --utool)\n";
+    }
     print_report(prog, r, o.brief);
     std::cout << written << "\n";
 }
@@ -708,7 +759,8 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     auto co = std::make_shared<CalibrateOptions>();
     cal->add_option("measurements", co->file,
                     "CSV of the measurements: name,j1,j2,j3,j4,j5,j6,mx,my,mz (tracker) or "
-                    "name,j1,...,j6,length (cable); docs/cli.md")
+                    "name,j1,...,j6,length (cable); several targets: a column target (1, 2, ...) before mx or "
+                    "length; docs/cli.md")
         ->type_name("MEASUREMENTS.csv");
     cal->add_option("--robot", co->robot, "The robot: a preset (" + robot_preset_names() + ") or a model file")
         ->type_name("NAME|FILE.json");
@@ -723,6 +775,8 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     cal->add_flag("--json", co->json, "Print JSON (full double precision)");
     cal->footer(
         "Example: cellframe calibrate --robot lrmate200id tracker.csv -o cal.json\n"
+        "Example: cellframe calibrate --robot lrmate200id tracker3.csv -o cal.json   (header "
+        "name,j1,...,j6,target,mx,my,mz)\n"
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");
     cal->callback([cal, co, &action] {
         if (!cal->get_subcommands().empty()) return;

@@ -478,6 +478,8 @@ const std::vector<CsvColumns>& csv_headers() {
         {CsvKind::JointsLength, {"j1", "j2", "j3", "j4", "j5", "j6", "length"}},
         {CsvKind::GridDot, {"u", "v", "vx", "vy"}},
         {CsvKind::GridTouch, {"vx", "vy", "x", "y", "z"}},
+        {CsvKind::JointsTargetPoint, {"j1", "j2", "j3", "j4", "j5", "j6", "target", "mx", "my", "mz"}},
+        {CsvKind::JointsTargetLength, {"j1", "j2", "j3", "j4", "j5", "j6", "target", "length"}},
     };
     return headers;
 }
@@ -489,6 +491,8 @@ std::size_t csv_kind_columns(CsvKind kind) {
         case CsvKind::JointsLength: return 7;
         case CsvKind::GridDot: return 4;
         case CsvKind::GridTouch: return 5;
+        case CsvKind::JointsTargetPoint: return 10;
+        case CsvKind::JointsTargetLength: return 8;
         case CsvKind::Pose:
         case CsvKind::PointPair: return 6;
     }
@@ -504,6 +508,8 @@ std::string csv_header_text(CsvKind kind) {
         case CsvKind::JointsLength: return "name,j1,j2,j3,j4,j5,j6,length";
         case CsvKind::GridDot: return "name,u,v,vx,vy";
         case CsvKind::GridTouch: return "name,vx,vy,x,y,z";
+        case CsvKind::JointsTargetPoint: return "name,j1,j2,j3,j4,j5,j6,target,mx,my,mz";
+        case CsvKind::JointsTargetLength: return "name,j1,j2,j3,j4,j5,j6,target,length";
     }
     return {};
 }
@@ -540,6 +546,12 @@ std::string csv_kind_text(CsvKind kind) {
         case CsvKind::GridDot: return "grid dots u,v,vx,vy (pixels, then the dot on the sheet in Vis; mm)";
         case CsvKind::GridTouch:
             return "grid touches vx,vy,x,y,z (the dot on the sheet in Vis, then the pointer tip in R; mm)";
+        case CsvKind::JointsTargetPoint:
+            return "measured positions of several targets j1,...,j6,target,mx,my,mz (joints in deg, the target's "
+                   "number 1, 2, ..., the target as the device measured it in mm)";
+        case CsvKind::JointsTargetLength:
+            return "cable lengths to several targets j1,...,j6,target,length (joints in deg, the target's number, "
+                   "the cable reading in mm)";
     }
     return {};
 }

@@ -135,6 +135,9 @@ enum class CsvKind {
     JointsLength,  ///< `j1,...,j6,length`: joints (deg) and a cable length (DynaCal), mm
     GridDot,       ///< `u,v,vx,vy`: a grid dot seen at pixel (u, v), at (vx, vy) mm on the sheet (Vis); GridDot
     GridTouch,     ///< `vx,vy,x,y,z`: a grid dot at (vx, vy) mm on the sheet, touched at (x, y, z) mm in R; GridTouch
+    JointsTargetPoint,   ///< `j1,...,j6,target,mx,my,mz`: as JointsPoint, with the number (1, 2, ...) of the target
+                         ///< measured
+    JointsTargetLength,  ///< `j1,...,j6,target,length`: as JointsLength, with the number of the target the cable holds
 };
 
 /// "poses x,y,z,w,p,r (mm, deg)": the kind and its header, for messages.

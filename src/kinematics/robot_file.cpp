@@ -87,6 +87,10 @@ public:
         }
         skip_blanks();
         if (pos_ >= s_.size()) error("expected a JSON object ({ ... }), found an empty file");
+        if (s_[pos_] != '{' && s_[pos_] != '[') {
+            error("not a JSON document: a robot model file is one JSON object { ... }, found ", found(),
+                  " (docs/kinematics.md, \"Robot model file\")");
+        }
         JsonValue v = value(0);
         skip_blanks();
         if (pos_ < s_.size()) {
@@ -177,7 +181,8 @@ private:
                              "): keep one of them");
             }
             skip_blanks();
-            if (pos_ >= s_.size() || s_[pos_] != ':') error("expected ':' after the key \"", excerpt(key), "\", found ", found());
+            if (pos_ >= s_.size() || s_[pos_] != ':')
+                error("expected ':' after the key \"", excerpt(key), "\", found ", found());
             ++pos_;
             skip_blanks();
             v.keys.push_back(std::move(key));
@@ -297,7 +302,9 @@ private:
 
     /// The length of the UTF-8 sequence at pos_ (1..4), or 0 when it is not valid UTF-8.
     [[nodiscard]] std::size_t utf8_length() const {
-        const auto b = [&](std::size_t k) { return static_cast<unsigned char>(pos_ + k < s_.size() ? s_[pos_ + k] : 0); };
+        const auto b = [&](std::size_t k) {
+            return static_cast<unsigned char>(pos_ + k < s_.size() ? s_[pos_ + k] : 0);
+        };
         const unsigned char c = b(0);
         const auto cont = [&](std::size_t k) { return (b(k) & 0xC0) == 0x80; };
         if (c < 0x80) return 1;
@@ -310,7 +317,7 @@ private:
         }
         if (c >= 0xF0 && c <= 0xF4) {
             if (!cont(1) || !cont(2) || !cont(3)) return 0;
-            if (c == 0xF0 && b(1) < 0x90) return 0;  // overlong
+            if (c == 0xF0 && b(1) < 0x90) return 0;   // overlong
             if (c == 0xF4 && b(1) >= 0x90) return 0;  // beyond U+10FFFF
             return 4;
         }
@@ -349,7 +356,8 @@ private:
                         if (cp >= 0xD800 && cp <= 0xDBFF) {
                             if (!literal("\\u")) error("a \\u escape of a high surrogate without its low surrogate");
                             const unsigned lo = hex4();
-                            if (lo < 0xDC00 || lo > 0xDFFF) error("a \\u escape of a high surrogate without its low surrogate");
+                            if (lo < 0xDC00 || lo > 0xDFFF)
+                                error("a \\u escape of a high surrogate without its low surrogate");
                             cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
                         } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
                             error("a \\u escape of a low surrogate without its high surrogate");
@@ -409,7 +417,8 @@ public:
     /// Refuses keys of `v` not in `allowed`.
     void only_keys(const JsonValue& v, std::initializer_list<const char*> allowed, std::string_view where) const {
         const std::string field = where.empty() ? std::string("the model") : std::string(where);
-        if (v.type != JsonValue::Type::Object) bad(ErrorCode::ParseError, v, field, "must be an object, found ", describe(v));
+        if (v.type != JsonValue::Type::Object)
+            bad(ErrorCode::ParseError, v, field, "must be an object, found ", describe(v));
         for (std::size_t i = 0; i < v.keys.size(); ++i) {
             const std::string& key = v.keys[i];
             if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
@@ -436,25 +445,30 @@ public:
     [[nodiscard]] std::array<double, N> numbers(const JsonValue& v, const std::string& field, double limit,
                                                 const char* unit) const {
         if (v.type != JsonValue::Type::Array || v.items.size() != N) {
-            bad(ErrorCode::ParseError, v, field, "must be an array of ", N, " numbers (", unit, "), found ", describe(v));
+            bad(ErrorCode::ParseError, v, field, "must be an array of ", N, " numbers (", unit, "), found ",
+                describe(v));
         }
         std::array<double, N> out{};
-        for (std::size_t i = 0; i < N; ++i) out[i] = number(v.items[i], detail::message(field, "[", i, "]"), limit, unit);
+        for (std::size_t i = 0; i < N; ++i)
+            out[i] = number(v.items[i], detail::message(field, "[", i, "]"), limit, unit);
         return out;
     }
 
     [[nodiscard]] bool boolean(const JsonValue& v, std::string_view field) const {
-        if (v.type != JsonValue::Type::Bool) bad(ErrorCode::ParseError, v, field, "must be true or false, found ", describe(v));
+        if (v.type != JsonValue::Type::Bool)
+            bad(ErrorCode::ParseError, v, field, "must be true or false, found ", describe(v));
         return v.boolean;
     }
 
     [[nodiscard]] const std::string& string(const JsonValue& v, std::string_view field) const {
-        if (v.type != JsonValue::Type::String) bad(ErrorCode::ParseError, v, field, "must be a string, found ", describe(v));
+        if (v.type != JsonValue::Type::String)
+            bad(ErrorCode::ParseError, v, field, "must be a string, found ", describe(v));
         return v.text;
     }
 
     /// An integer in [lo, hi] written without a fraction or exponent.
-    [[nodiscard]] int integer(const JsonValue& v, const std::string& field, int lo, int hi, std::string_view what) const {
+    [[nodiscard]] int integer(const JsonValue& v, const std::string& field, int lo, int hi,
+                              std::string_view what) const {
         const bool is_int = v.type == JsonValue::Type::Number && v.text.find_first_of(".eE") == std::string::npos;
         if (!is_int) bad(ErrorCode::ParseError, v, field, "must be an integer (", what, "), found ", describe(v));
         if (!(v.number >= lo && v.number <= hi)) bad(ErrorCode::InvalidArgument, v, field, "is ", v.text, ": ", what);
@@ -571,7 +585,8 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
     if (preset != nullptr) {
         const std::string& name = r.string(*preset, "preset");
         const auto p = find_preset(name);
-        if (!p) r.bad(ErrorCode::ParseError, *preset, "preset", "is \"", excerpt(name), "\", not one of ", preset_names());
+        if (!p)
+            r.bad(ErrorCode::ParseError, *preset, "preset", "is \"", excerpt(name), "\", not one of ", preset_names());
         m = p->model();
     } else {
         // the FANUC conventions of the presets (kinematics/robots.hpp)
@@ -614,7 +629,8 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
     }
     if (const JsonValue* g = j.find("mapping")) {
         r.only_keys(*g, {"offset_deg", "sign", "j2_j3_coupled"}, "mapping");
-        if (const JsonValue* v = g->find("offset_deg")) m.mapping.offset_deg = r.numbers<6>(*v, "mapping.offset_deg", ang, "deg");
+        if (const JsonValue* v = g->find("offset_deg"))
+            m.mapping.offset_deg = r.numbers<6>(*v, "mapping.offset_deg", ang, "deg");
         if (const JsonValue* v = g->find("sign")) {
             if (v->type != JsonValue::Type::Array || v->items.size() != 6) {
                 r.bad(ErrorCode::ParseError, *v, "mapping.sign", "must be an array of 6 signs (1 or -1), found ",
@@ -631,7 +647,8 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
                 m.mapping.sign[i] = s.number > 0 ? 1 : -1;
             }
         }
-        if (const JsonValue* v = g->find("j2_j3_coupled")) m.mapping.j2_j3_coupled = r.boolean(*v, "mapping.j2_j3_coupled");
+        if (const JsonValue* v = g->find("j2_j3_coupled"))
+            m.mapping.j2_j3_coupled = r.boolean(*v, "mapping.j2_j3_coupled");
     }
     if (const JsonValue* g = j.find("limits")) {
         r.only_keys(*g, {"min_deg", "max_deg"}, "limits");
@@ -641,8 +658,9 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
             if (m.limits.min_deg[i] > m.limits.max_deg[i]) {
                 const JsonValue* v = g->find("max_deg");
                 const JsonValue& at = v ? v->items[i] : g->find("min_deg")->items[i];
-                r.bad(ErrorCode::InvalidArgument, at, detail::message(v ? "limits.max_deg[" : "limits.min_deg[", i, "]"),
-                      "gives J", i + 1, " the limits ", m.limits.min_deg[i], " to ", m.limits.max_deg[i],
+                r.bad(ErrorCode::InvalidArgument, at,
+                      detail::message(v ? "limits.max_deg[" : "limits.min_deg[", i, "]"), "gives J", i + 1,
+                      " the limits ", m.limits.min_deg[i], " to ", m.limits.max_deg[i],
                       " deg: the lower limit must not exceed the upper");
             }
         }
@@ -667,7 +685,8 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
         Xyzwpr x;
         double* f[6] = {&x.x, &x.y, &x.z, &x.w, &x.p, &x.r};
         for (std::size_t i = 0; i < 6; ++i) {
-            *f[i] = r.number(v->items[i], detail::message("base_T_foot[", i, "]"), i < 3 ? len : ang, i < 3 ? "mm" : "deg");
+            *f[i] =
+                r.number(v->items[i], detail::message("base_T_foot[", i, "]"), i < 3 ? len : ang, i < 3 ? "mm" : "deg");
         }
         m.base_T_foot = Pose::from_xyzwpr(x);
     } else if (preset == nullptr || geometry != nullptr) {
@@ -686,8 +705,8 @@ Robot robot_from_json(std::string_view text, std::string_view source) {
                                         "the joints whose turns CONFIG holds are numbered 1 to 6 (FANUC: [1, 4, 6])");
                 for (std::size_t e = 0; e < i; ++e) {
                     if (m.config_convention.turn_joints[e] == k - 1) {
-                        r.bad(ErrorCode::InvalidArgument, v->items[i], field, "is ", k,
-                              ", as config.turn_joints[", e, "]: the three turn numbers belong to three joints");
+                        r.bad(ErrorCode::InvalidArgument, v->items[i], field, "is ", k, ", as config.turn_joints[", e,
+                              "]: the three turn numbers belong to three joints");
                     }
                 }
                 m.config_convention.turn_joints[i] = k - 1;
@@ -709,7 +728,8 @@ Robot read_robot_file(const std::filesystem::path& path) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) {
-        detail::fail(ErrorCode::IoError, "cannot read the robot model file '", name, "': it does not exist; check the path");
+        detail::fail(ErrorCode::IoError, "cannot read the robot model file '", name,
+                     "': it does not exist; check the path");
     }
     if (std::filesystem::is_directory(status)) {
         detail::fail(ErrorCode::IoError, "cannot read the robot model file '", name, "': it is a directory");
@@ -725,8 +745,8 @@ Robot read_robot_file(const std::filesystem::path& path) {
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        detail::fail(ErrorCode::IoError, "cannot open the robot model file '", name, "' for reading: ",
-                     std::strerror(errno), "; check the path and the permissions");
+        detail::fail(ErrorCode::IoError, "cannot open the robot model file '", name,
+                     "' for reading: ", std::strerror(errno), "; check the path and the permissions");
     }
     std::string text;
     std::array<char, 4096> block{};
@@ -735,11 +755,13 @@ Robot read_robot_file(const std::filesystem::path& path) {
         const auto n = static_cast<std::size_t>(in.gcount());
         if (n > max_robot_file_bytes - text.size()) {
             detail::fail(ErrorCode::ResourceLimit, "cannot read the robot model file '", name, "': it gives more than ",
-                         max_robot_file_bytes, " bytes (a model is about 1 KB): check that this is the model file you mean");
+                         max_robot_file_bytes,
+                         " bytes (a model is about 1 KB): check that this is the model file you mean");
         }
         text.append(block.data(), n);
     }
-    if (in.bad()) detail::fail(ErrorCode::IoError, "reading the robot model file '", name, "' failed: ", std::strerror(errno));
+    if (in.bad())
+        detail::fail(ErrorCode::IoError, "reading the robot model file '", name, "' failed: ", std::strerror(errno));
     return robot_from_json(text, name);
 }
 
@@ -765,8 +787,8 @@ std::string robot_to_json(const RobotModel& m) {
     s += "  \"max_speed_deg_s\": " + json_list(m.max_speed_deg_s) + ",\n";
     s += "  \"max_accel_deg_s2\": " + json_list(m.max_accel_deg_s2) + ",\n";
     s += "  \"base_T_foot\": " + json_list(std::array<double, 6>{f.x, f.y, f.z, f.w, f.p, f.r}) + ",\n";
-    s += "  \"config\": {\"turn_joints\": " + json_list(turn) + ", \"flip_when_j5_positive\": " +
-         (m.config_convention.flip_when_j5_positive ? "true" : "false") + "}\n";
+    s += "  \"config\": {\"turn_joints\": " + json_list(turn) +
+         ", \"flip_when_j5_positive\": " + (m.config_convention.flip_when_j5_positive ? "true" : "false") + "}\n";
     return s + "}\n";
 }
 

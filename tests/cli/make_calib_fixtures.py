@@ -8,7 +8,9 @@ known pose and measures a reflector on the flange with 0.01 mm of Gaussian noise
 a DynaCal cable from a fixed point reads lengths with 0.01 mm of noise. Written to
 tests/cli/data/calib/: tracker.csv, cable.csv, too_few.csv, truth.json (the true parameters, by the
 names the calibration reports), program.ls (Cartesian points that the TRUE robot reaches at the
-joints listed in truth.json "program_joints"). Run: python3 tests/cli/make_calib_fixtures.py
+joints listed in truth.json "program_joints"); and for three targets measured at each pose
+tracker3.csv (with a target column), program_tool.ls (points of a tool UT 1) and truth3.json.
+Run: python3 tests/cli/make_calib_fixtures.py
 """
 import json, math, os, random
 
@@ -124,4 +126,46 @@ with open(os.path.join(OUT, "program.ls"), "w") as f:
 with open(os.path.join(OUT, "truth.json"), "w") as f:
     json.dump({"parameters": params, "noise_mm": noise, "program_joints": prog_q,
                "nominal_flange_at_zero": to_xyzwpr(fk(nominal, [0] * 6))}, f, indent=1)
+
+# ---- several targets (its own random generator: the files above stay as they were). The same
+# true robot and tracker measure three reflectors on an end-effector plate at each of 45 poses, one
+# row per target with the target's number (1, 2, 3) in a column; a second program is taught with a
+# tool UT 1 whose TCP is none of the targets (tracker3.csv, program_tool.ls, truth3.json).
+rng = random.Random(2612)
+targets3 = [[40.0, 0.0, 60.0], [-20.0, 35.0, 60.0], [-20.0, -35.0, 90.0]]
+tool3 = [5.0, -10.0, 180.0, 0.0, 30.0, 0.0]
+with open(os.path.join(OUT, "tracker3.csv"), "w") as f:
+    f.write("# simulated tracker measurements of 3 targets (tests/cli/make_calib_fixtures.py): joints deg, "
+            "target number, the target in the tracker frame mm\n")
+    f.write("name,j1,j2,j3,j4,j5,j6,target,mx,my,mz\n")
+    for k, q in enumerate(poses(45)):
+        for t, tp in enumerate(targets3):
+            m = apply(device_T_base, apply(fk(truth, q), tp))
+            m = [x + rng.gauss(0, noise) for x in m]
+            f.write(",".join(["M%d-%d" % (k + 1, t + 1)] + [f6(x) for x in q] + [str(t + 1)] + [f6(x) for x in m]) + "\n")
+prog3_q = [[15, 25, -5, 20, -50, 30], [-30, 30, 10, -35, -40, 15], [35, 5, 20, 50, -65, -25]]
+lines = ["/PROG  CALIB_TOOL", "/ATTR", "COMMENT = \"compensation, UT 1\";", "/MN", "   1:  UTOOL_NUM=1 ;"]
+for k in range(len(prog3_q)):
+    lines.append("   %d:L P[%d] 100mm/sec FINE    ;" % (k + 2, k + 1))
+lines.append("/POS")
+for k, q in enumerate(prog3_q):
+    v = to_xyzwpr(mul(fk(truth, q), xyzwpr(*tool3)))
+    lines += ["P[%d]{" % (k + 1), "   GP1:", "\tUF : 0, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',",
+              "\tX = %.3f  mm,\tY = %.3f  mm,\tZ = %.3f  mm," % tuple(v[:3]),
+              "\tW = %.3f deg,\tP = %.3f deg,\tR = %.3f deg" % tuple(v[3:]), "};"]
+lines.append("/END")
+with open(os.path.join(OUT, "program_tool.ls"), "w") as f:
+    f.write("\n".join(lines) + "\n")
+with open(os.path.join(OUT, "truth3.json"), "w") as f:
+    json.dump({"targets": targets3, "utool": tool3, "program_joints": prog3_q}, f, indent=1)
 print("nominal flange at zero joints", to_xyzwpr(fk(nominal, [0] * 6)))
+# a DynaCal cable to the same three targets in turn (cable3.csv, after the files above)
+with open(os.path.join(OUT, "cable3.csv"), "w") as f:
+    f.write("# simulated DynaCal cable lengths to 3 targets (tests/cli/make_calib_fixtures.py): joints deg, "
+            "target number, length mm\n")
+    f.write("name,j1,j2,j3,j4,j5,j6,target,length\n")
+    for k, q in enumerate(poses(60)):
+        t = k % 3
+        p = apply(fk(truth, q), targets3[t])
+        L = math.dist(p, anchor) + length_offset + rng.gauss(0, noise)
+        f.write(",".join(["L%d" % (k + 1)] + [f6(x) for x in q] + [str(t + 1), f6(L)]) + "\n")
