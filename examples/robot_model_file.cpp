@@ -33,8 +33,8 @@ int main() {
     const cf::Joints q{100, 20, -30, 40, -50, 60};
     std::cout << cell.name() << ": J1 limits " << cf::format_number(cell.model().limits.min_deg[0], 1) << " to "
               << cf::format_number(cell.model().limits.max_deg[0], 1) << " deg; J1 = 100 deg is "
-              << (cell.within_limits(q) ? "within" : "beyond") << " them (the preset: "
-              << (preset.within_limits(q) ? "within" : "beyond") << ")\n";
+              << (cell.within_limits(q) ? "within" : "beyond")
+              << " them (the preset: " << (preset.within_limits(q) ? "within" : "beyond") << ")\n";
     std::cout << "  same kinematics as the preset: flange at " << cell.forward(q) << " and " << preset.forward(q)
               << "\n\n";
 
