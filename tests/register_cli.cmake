@@ -67,6 +67,8 @@ if(TARGET cellframe_cli)
   cellframe_add_cli_test(calibrate calibrate.cmake)
   cellframe_add_cli_test(help_calibrate help.cmake "-DWORDS=calibrate"
                          "-DEXPECT=--robot|--device|--force|--json|name,j1,j2,j3,j4,j5,j6,mx,my,mz|Example:")
+  cellframe_add_cli_test(help_calibrate_plan help.cmake "-DWORDS=calibrate|plan"
+                         "-DEXPECT=--robot|--count|--ls|--force|--json|Example: cellframe calibrate plan")
   cellframe_add_cli_test(help_ls_compensate help.cmake "-DWORDS=ls|compensate"
                          "-DEXPECT=--robot|--calibration|--uframe|--utool|--dry-run|Example: cellframe ls compensate")
   # cell align and workcell against simulated truth, and their help

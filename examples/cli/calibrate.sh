@@ -11,8 +11,13 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 # 1. the poses to run and measure (a joint list; the same every time for one --seed)
-"$cf" calibrate plan --robot lrmate200id --count 40 -o "$work/poses.csv" | tail -4
+"$cf" calibrate plan --robot lrmate200id --count 40 -o "$work/poses.csv" --ls "$work/CAL_POSES.ls" | tail -4
 # 2. identify the robot from the tracker positions measured at such poses
 "$cf" calibrate --robot lrmate200id "$data/tracker.csv" -o "$work/cal.json"
 # 3. compensate an offline program: its Cartesian points become what the controller needs
 "$cf" ls compensate "$data/program.ls" --robot lrmate200id --calibration "$work/cal.json" -o "$work/PROG_C.LS"
+# 4. three targets on the end effector (a column "target"), and a program taught with a tool UT 1:
+#    the targets serve the identification, the tool is the TCP of the compensation
+"$cf" calibrate --robot lrmate200id "$data/tracker3.csv" -o "$work/cal3.json" | tail -5
+"$cf" ls compensate "$data/program_tool.ls" --robot lrmate200id --calibration "$work/cal3.json" \
+  --utool 1=5,-10,180,0,30,0 -o "$work/TOOL_C.LS" | tail -2

@@ -2,8 +2,8 @@
 /// \file kinematics/robot_file.hpp
 /// Robot models as files: the presets of kinematics/robots.hpp by name, and the robot model file
 /// (JSON, schema in docs/kinematics.md, "Robot model file"), read and written. The same files
-/// serve the library, the `cellframe` command (`--robot NAME|FILE.json`, `cellframe robot show
-/// NAME --json` writes one) and the Python module.
+/// serve the library and the `cellframe` command (`--robot NAME|FILE.json`; `cellframe robot show
+/// NAME --json` writes one).
 ///
 /// A model file holds the fields of RobotModel (kinematics/robot.hpp): the OPW geometry (mm), the
 /// joint mapping, the joint limits, speeds and accelerations (deg, deg/s, deg/s²), base_T_foot
