@@ -337,3 +337,36 @@ TEST(RobotFile, AModelFileOfANonFanucArm) {
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST(RobotFile, AnyMutationOfAFileIsAModelOrACellframeError) {
+    // seeded mutations (a byte changed, removed, inserted or a piece cut off) of a valid model file:
+    // each one reads as a model or throws cellframe::Error, never another exception or a crash
+    const std::string base = cf::robot_to_json(cf::robots::fanuc_m10ia().model());
+    std::mt19937_64 rng(cf::testing::default_seed + 3);
+    const std::string alphabet = "{}[]\":,.-+eE0123456789 \n\\utrfalsn\x80\xC3\xFF";
+    std::size_t models = 0, errors = 0;
+    for (int k = 0; k < 20000; ++k) {
+        std::string s = base;
+        const int edits = 1 + static_cast<int>(rng() % 3);
+        for (int e = 0; e < edits && !s.empty(); ++e) {
+            const std::size_t at = rng() % s.size();
+            const char c = alphabet[rng() % alphabet.size()];
+            switch (rng() % 4) {
+                case 0: s[at] = c; break;
+                case 1: s.erase(at, 1); break;
+                case 2: s.insert(s.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+                default: s.resize(at); break;
+            }
+        }
+        try {
+            (void)cf::robot_from_json(s);
+            ++models;
+        } catch (const cf::Error&) {
+            ++errors;
+        } catch (const std::exception& x) {
+            ADD_FAILURE() << "not a cellframe::Error: " << x.what() << "\ninput:\n" << s;
+        }
+    }
+    EXPECT_GT(errors, 10000u);
+    EXPECT_GT(models, 100u);  // changed digits and the like still make models
+}
