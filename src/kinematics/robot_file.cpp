@@ -3,7 +3,7 @@
 //
 // The JSON reader here is the library's own, not nlohmann-json: the library depends on Eigen
 // only (consumers of the installed package, and of add_subdirectory, need nothing else), and a
-// model file is small and strict enough for ~250 lines: RFC 8259 values, positions of every value
+// model file is small and strict enough for ~350 lines: RFC 8259 values, positions of every value
 // for the messages, duplicate keys refused (a JSON library keeps the last one silently), invalid
 // UTF-8 refused, nesting limited.
 
