@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -324,9 +325,57 @@ struct PlanOptions {
     std::string device = "tracker";
     std::string anchor;
     std::string out;
+    std::string ls;
     bool force = false;
     bool json = false;
 };
+
+/// The program name of `--ls FILE`: its stem in capitals, which must be a FANUC program name.
+std::string plan_program_name(const std::string& file) {
+    std::string name = std::filesystem::path(file).stem().string();
+    for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    const bool ok = !name.empty() && name.size() <= 36 && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                    name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+    if (!ok) {
+        throw UsageError(message("--ls ", file, ": the program is named after the file, and '", printable(name),
+                                 "' is not a FANUC program name (a letter, then letters, digits or '_', up to 36): "
+                                 "name the file so, e.g. --ls CAL_POSES.ls"));
+    }
+    return name;
+}
+
+/// The poses as a FANUC joint program: UF 0 and UT 0 selected (the frame numbers of its points),
+/// then one joint move at 10 % with FINE (the robot stops at each pose for the measurement) per
+/// pose C1, C2, ...; the points as joint values to the controller's 3 decimals.
+std::string plan_ls_text(const std::string& name, const std::vector<Joints>& poses) {
+    std::ostringstream os;
+    os << "/PROG  " << name
+       << "\n/ATTR\nCOMMENT\t\t= \"cellframe calibrate plan\";\nDEFAULT_GROUP\t= 1,*,*,*,*;\n/MN\n";
+    int line = 1;
+    const auto mn = [&](const std::string& text) {
+        std::string n = std::to_string(line++);
+        os << std::string(n.size() < 4 ? 4 - n.size() : 0, ' ') << n << ":" << text << "\n";
+    };
+    mn("  UFRAME_NUM=0 ;");
+    mn("  UTOOL_NUM=0 ;");
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        mn("J P[" + std::to_string(i + 1) + ":C" + std::to_string(i + 1) + "] 10% FINE    ;");
+    }
+    os << "/POS\n";
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Joints& q = poses[i];
+        os << "P[" << i + 1 << ":\"C" << i + 1 << "\"]{\n   GP1:\n\tUF : 0, UT : 0,\t\n";
+        for (std::size_t k = 0; k < 6; ++k) {
+            os << "\tJ" << k + 1 << "=" << fanuc::format_ls_field(q[k]) << " deg"
+               << (k == 5   ? "\n"
+                   : k == 2 ? ",\n"
+                            : ",");
+        }
+        os << "};\n";
+    }
+    os << "/END\n";
+    return os.str();
+}
 
 /// Candidate joint sets: uniform in a calibration range within the robot's limits (J5 10° or
 /// more from the wrist singularity, either sign).
@@ -379,6 +428,28 @@ void run_plan(const PlanOptions& o) {
                                  ": give more candidates or fewer poses"));
     }
     const std::filesystem::path out(o.out);
+    std::string ls_name;
+    std::filesystem::path ls_out;
+    if (!o.ls.empty()) {
+        // checked before the work, so that a refusal costs nothing and nothing is written
+        ls_name = plan_program_name(o.ls);
+        ls_out = o.ls;
+        std::error_code ec;
+        if (!o.out.empty() && (o.out == o.ls || std::filesystem::equivalent(o.out, o.ls, ec))) {
+            throw UsageError(message("-o and --ls name the same file ", o.ls, ": give two names"));
+        }
+        const fanuc::OutputTarget t = fanuc::inspect_output(ls_out);
+        if (t.kind == fanuc::OutputTarget::Kind::Directory || t.kind == fanuc::OutputTarget::Kind::Other ||
+            t.kind == fanuc::OutputTarget::Kind::DanglingLink) {
+            throw UsageError(message("--ls ", o.ls, ": it is ", t.kind_name, ": give the name of a regular file"));
+        }
+        if (t.kind == fanuc::OutputTarget::Kind::Regular && !o.force) {
+            throw UsageError(message("--ls ", o.ls, " exists: give --force to replace it, or another name"));
+        }
+    }
+    if (!o.out.empty() && !o.force && fanuc::inspect_output(out).kind == fanuc::OutputTarget::Kind::Regular) {
+        throw UsageError(message("-o ", o.out, " exists: give --force to replace it, or another name"));
+    }
     Progress progress;
     progress.stage("choosing " + std::to_string(o.count) + " poses of " + std::to_string(o.candidates));
     const std::vector<Joints> cands = candidate_poses(robot, o.candidates, o.seed);
@@ -396,6 +467,14 @@ void run_plan(const PlanOptions& o) {
             csv += "C" + std::to_string(i + 1) + "," + joints_csv(poses[i]) + "\n";
         write_text_file(out, csv, o.force, "-o");
     }
+    if (!o.ls.empty()) {
+        // parsed first: the text is a program the library reads (and writes back byte for byte)
+        const fanuc::Program prog = fanuc::parse_ls(plan_ls_text(ls_name, poses), o.ls);
+        OutputOptions oo;
+        oo.out = o.ls;
+        oo.force = o.force;
+        (void)write_program(prog, ls_out, oo);
+    }
     if (o.json) {
         json j = {{"command", "calibrate plan"},
                   {"robot", utf8(robot.name())},
@@ -410,6 +489,7 @@ void run_plan(const PlanOptions& o) {
         j["not_excited"] = plan.not_excited;
         j["warnings"] = to_json(plan.warnings);
         j["output"] = o.out.empty() ? json(nullptr) : json(o.out);
+        j["ls"] = o.ls.empty() ? json(nullptr) : json(o.ls);
         print_json(j);
         return;
     }
@@ -438,6 +518,10 @@ void run_plan(const PlanOptions& o) {
     for (const Warning& w : plan.warnings)
         std::cout << "  warning (" << to_string(w.kind) << "): " << w.message << "\n";
     if (!o.out.empty()) std::cout << "Written to " << o.out << " (measure each pose, then 'cellframe calibrate').\n";
+    if (!o.ls.empty()) {
+        std::cout << "Written to " << o.ls << " (program " << ls_name << ": J moves to C1..C" << poses.size()
+                  << " at 10 % FINE in UF 0, UT 0; run it, measuring at each pose).\n";
+    }
 }
 
 // ---- calibrate ---------------------------------------------------------------------------------
@@ -452,6 +536,35 @@ struct CalibrateOptions {
     bool json = false;
 };
 
+/// The targets of a file with a target column (0-based; empty for a file without one): each an
+/// integer 1..max_targets, and every number from 1 to the highest measured at least once.
+std::vector<std::size_t> target_numbers(const CsvFile& csv, const std::string& file) {
+    if (csv.kind != CsvKind::JointsTargetPoint && csv.kind != CsvKind::JointsTargetLength) return {};
+    constexpr double max_targets = 100;
+    std::vector<std::size_t> out;
+    std::vector<bool> seen;
+    const std::vector<std::string> names = row_names(csv.rows);
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const double t = csv.rows[i].values[6];
+        if (!(t >= 1 && t <= max_targets) || t != std::floor(t)) {
+            fail(ErrorCode::ParseError, file, ":", csv.rows[i].line, ": ", printable(names[i]), " has target ", t,
+                 ": the target column numbers the targets 1, 2, 3, ... (at most ", max_targets,
+                 "): give each row the number of the target measured");
+        }
+        const auto k = static_cast<std::size_t>(t) - 1;
+        if (seen.size() <= k) seen.resize(k + 1, false);
+        seen[k] = true;
+        out.push_back(k);
+    }
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+        if (!seen[k]) {
+            fail(ErrorCode::InvalidArgument, file, ": no row measures target ", k + 1, " but target ", seen.size(),
+                 " is measured: number the targets 1 to ", seen.size(), " without gaps");
+        }
+    }
+    return out;
+}
+
 void run_calibrate(const CalibrateOptions& o) {
     const Robot robot = load_robot(o.robot);
     std::vector<CsvLayout> layouts;
@@ -459,9 +572,13 @@ void run_calibrate(const CalibrateOptions& o) {
     const MeasurementKind want = any ? MeasurementKind::Position : parse_device(o.device);
     if (any || want == MeasurementKind::Position) layouts.push_back({CsvKind::JointsPoint, true});
     if (any || want == MeasurementKind::CableLength) layouts.push_back({CsvKind::JointsLength, true});
-    const std::string help = any                                 ? "j1,...,j6,mx,my,mz or j1,...,j6,length"
-                             : want == MeasurementKind::Position ? "j1,...,j6,mx,my,mz"
-                                                                 : "j1,...,j6,length";
+    // several targets: the target column must be named (a header line)
+    if (any || want == MeasurementKind::Position) layouts.push_back({CsvKind::JointsTargetPoint, false});
+    if (any || want == MeasurementKind::CableLength) layouts.push_back({CsvKind::JointsTargetLength, false});
+    const std::string help = any ? "j1,...,j6,mx,my,mz or j1,...,j6,length, with a column target before mx or length "
+                                   "for several targets"
+                             : want == MeasurementKind::Position ? "j1,...,j6,mx,my,mz or j1,...,j6,target,mx,my,mz"
+                                                                 : "j1,...,j6,length or j1,...,j6,target,length";
     if (!o.out.empty()) {
         const fanuc::OutputTarget t = fanuc::inspect_output(o.out);
         if (t.kind == fanuc::OutputTarget::Kind::Regular && !o.force) {
@@ -469,26 +586,34 @@ void run_calibrate(const CalibrateOptions& o) {
         }
     }
     const CsvFile csv = read_csv(o.file, layouts, "calibrate", help);
-    const MeasurementKind kind =
-        csv.kind == CsvKind::JointsPoint ? MeasurementKind::Position : MeasurementKind::CableLength;
+    const bool point_kind = csv.kind == CsvKind::JointsPoint || csv.kind == CsvKind::JointsTargetPoint;
+    const MeasurementKind kind = point_kind ? MeasurementKind::Position : MeasurementKind::CableLength;
+    const std::vector<std::size_t> targets = target_numbers(csv, o.file);
+    const std::size_t n_targets = targets.empty() ? 1 : *std::max_element(targets.begin(), targets.end()) + 1;
+    const std::size_t first_value = targets.empty() ? 6 : 7;  // mx or length
     CalibrationOptions opt;
     opt.min_poses = o.min_poses;
     Progress progress;
-    progress.stage("identifying the " + robot.name() + " from " + std::to_string(csv.rows.size()) + " poses");
+    progress.stage("identifying the " + robot.name() + " from " + std::to_string(csv.rows.size()) + " measurements");
     auto joints_of = [&](const CsvRow& r) {
         Joints q{};
         for (std::size_t i = 0; i < 6; ++i) q[i] = r.values[i];
         return q;
     };
     Calibration cal;
+    const auto target_of = [&](std::size_t i) { return targets.empty() ? std::size_t{0} : targets[i]; };
     if (kind == MeasurementKind::Position) {
         std::vector<PointMeasurement> data;
-        for (const CsvRow& r : csv.rows)
-            data.push_back({joints_of(r), Eigen::Vector3d(r.values[6], r.values[7], r.values[8]), 0});
+        for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+            const auto& v = csv.rows[i].values;
+            data.push_back({joints_of(csv.rows[i]),
+                            Eigen::Vector3d(v[first_value], v[first_value + 1], v[first_value + 2]), target_of(i)});
+        }
         cal = calibrate(robot, data, opt);
     } else {
         std::vector<CableMeasurement> data;
-        for (const CsvRow& r : csv.rows) data.push_back({joints_of(r), r.values[6], 0});
+        for (std::size_t i = 0; i < csv.rows.size(); ++i)
+            data.push_back({joints_of(csv.rows[i]), csv.rows[i].values[first_value], target_of(i)});
         cal = calibrate(robot, data, opt);
     }
     progress.done();
@@ -497,11 +622,8 @@ void run_calibrate(const CalibrateOptions& o) {
     const std::vector<std::string> names = row_names(csv.rows);
 
     if (o.json) {
-        json j = {{"command", "calibrate"},
-                  {"input", o.file},
-                  {"robot", utf8(robot.name())},
-                  {"device", device_name(kind)},
-                  {"poses", csv.rows.size()}};
+        json j = {{"command", "calibrate"},      {"input", o.file},          {"robot", utf8(robot.name())},
+                  {"device", device_name(kind)}, {"poses", csv.rows.size()}, {"targets", n_targets}};
         j["before"] = {{"mean_mm", cal.nominal.stats.mean_mm},
                        {"rms_mm", cal.nominal.stats.rms_mm},
                        {"max_mm", cal.nominal.stats.max_mm}};
@@ -521,8 +643,9 @@ void run_calibrate(const CalibrateOptions& o) {
         return;
     }
     std::cout << "Calibration of a " << printable(robot.name()) << " from " << csv.rows.size() << " "
-              << (kind == MeasurementKind::Position ? "measured positions" : "cable lengths") << " ("
-              << printable(o.file) << ")\n";
+              << (kind == MeasurementKind::Position ? "measured positions" : "cable lengths");
+    if (n_targets > 1) std::cout << " of " << n_targets << " targets";
+    std::cout << " (" << printable(o.file) << ")\n";
     std::cout << "  accuracy over the measurements (mm)      mean      rms      max\n";
     std::cout << "    before (nominal model, fitted frames) " << num_w(cal.nominal.stats.mean_mm, 8) << " "
               << num_w(cal.nominal.stats.rms_mm, 8) << " " << num_w(cal.nominal.stats.max_mm, 8) << "\n";
@@ -546,6 +669,14 @@ void run_calibrate(const CalibrateOptions& o) {
         std::cout << "    " << pad(p.name, 18) << " " << to_string(p.status) << ": " << printable(p.reason) << "\n";
     }
     for (const Warning& w : cal.warnings) std::cout << "  warning (" << to_string(w.kind) << "): " << w.message << "\n";
+    if (n_targets > 1) {
+        std::cout << "  targets on the flange (mm)           x           y           z\n";
+        for (std::size_t t = 0; t < cal.flange_p_targets.size(); ++t) {
+            const Eigen::Vector3d& p = cal.flange_p_targets[t];
+            std::cout << "    target " << pad(std::to_string(t + 1), 18) << num_w(p.x(), 12, 4) << num_w(p.y(), 12, 4)
+                      << num_w(p.z(), 12, 4) << "\n";
+        }
+    }
     if (!o.out.empty()) std::cout << "Written to " << o.out << " (use it with --calibration).\n";
 }
 
@@ -614,6 +745,10 @@ void run_compensate(const CompensateOptions& o) {
               << printable(robot.name()) << " (" << printable(o.calibration)
               << "): each Cartesian point gets the value the controller's nominal model turns into the joints "
                  "the real robot needs\n";
+    if (cal.flange_p_targets.size() > 1) {
+        std::cout << "  (the calibration's " << cal.flange_p_targets.size()
+                  << " targets served the identification only: each point's TCP is its tool, --utool)\n";
+    }
     print_report(prog, r, o.brief);
     std::cout << written << "\n";
 }
@@ -629,7 +764,8 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     auto co = std::make_shared<CalibrateOptions>();
     cal->add_option("measurements", co->file,
                     "CSV of the measurements: name,j1,j2,j3,j4,j5,j6,mx,my,mz (tracker) or "
-                    "name,j1,...,j6,length (cable); docs/cli.md")
+                    "name,j1,...,j6,length (cable); several targets: a column target (1, 2, ...) before mx or "
+                    "length; docs/cli.md")
         ->type_name("MEASUREMENTS.csv");
     cal->add_option("--robot", co->robot, "The robot: a preset (" + robot_preset_names() + ") or a model file")
         ->type_name("NAME|FILE.json");
@@ -644,6 +780,8 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     cal->add_flag("--json", co->json, "Print JSON (full double precision)");
     cal->footer(
         "Example: cellframe calibrate --robot lrmate200id tracker.csv -o cal.json\n"
+        "Example: cellframe calibrate --robot lrmate200id tracker3.csv -o cal.json   (header "
+        "name,j1,...,j6,target,mx,my,mz)\n"
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");
     cal->callback([cal, co, &action] {
         if (!cal->get_subcommands().empty()) return;
@@ -674,9 +812,15 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     plan->add_option("--device", po->device, "tracker (default) or cable")->type_name("tracker|cable");
     plan->add_option("--anchor", po->anchor, "cable: the fixed point in R, roughly (mm)")->type_name("X,Y,Z");
     plan->add_option("-o,--output", po->out, "Write the poses as CSV name,j1,...,j6")->type_name("POSES.csv");
+    plan->add_option("--ls", po->ls,
+                     "Write the poses also as a FANUC joint program (J P[i] 10% FINE, points C1..Cn; the program "
+                     "is named after the file)")
+        ->type_name("PROG.ls");
     plan->add_flag("--force", po->force, "Replace an existing output file");
     plan->add_flag("--json", po->json, "Print JSON (full double precision)");
-    plan->footer("Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");
+    plan->footer(
+        "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv\n"
+        "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv --ls CAL_POSES.ls");
     plan->callback([po, &action] { action = [po] { run_plan(*po); }; });
 }
 
