@@ -6,13 +6,16 @@
 #include <cellframe/kinematics/motion.hpp>
 #include <cellframe/kinematics/representation.hpp>
 #include <cellframe/kinematics/robot.hpp>
+#include <cellframe/kinematics/robot_file.hpp>
 #include <cellframe/kinematics/robots.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -25,34 +28,6 @@
 namespace cellframe::python {
 
 namespace {
-
-/// The robot presets by the names the CLI uses (`--robot lrmate200id`), with the C++ factory.
-struct Preset {
-    const char* name;
-    Robot (*make)();
-};
-constexpr Preset presets[] = {
-    {"lrmate200id", &robots::fanuc_lrmate_200id},
-    {"m10ia", &robots::fanuc_m10ia},
-    {"r2000ic165f", &robots::fanuc_r2000ic_165f},
-};
-
-std::string preset_names() {
-    std::string s;
-    for (const auto& p : presets) s += (s.empty() ? "" : ", ") + std::string(p.name);
-    return s;
-}
-
-// ROBOT MODEL FILES: when kinematics/robot_file.hpp (robot_presets(), robot_preset(name),
-// robot_from_json, read_robot_file, load_robot) is merged, Robot.preset should call
-// robot_preset(name) and Robot.from_file / Robot.from_json / cellframe.load_robot bind the rest;
-// until then the three presets of kinematics/robots.hpp are listed here.
-Robot robot_preset(const std::string& name) {
-    for (const auto& p : presets) {
-        if (name == p.name) return p.make();
-    }
-    throw Error(ErrorCode::NotFound, "robot preset '" + name + "' does not exist: the presets are " + preset_names());
-}
 
 /// An N×4×4 array (or one 4×4) of rigid matrices as poses, each checked (the error names the row).
 std::vector<Pose> poses_of(const py::handle& obj, const char* what, bool& single) {
@@ -281,18 +256,32 @@ void bind_core_kinematics(py::module_& m) {
         "(joint values as shown, degrees; poses base_T_flange in the robot's base frame, mm). Immutable.")
         .def(py::init<RobotModel>(), py::arg("model"),
              "Makes a robot from its model. Raises NonFinite, OutOfRange, InvalidArgument for a degenerate model.")
-        .def_static("preset", &robot_preset, py::arg("name"),
-                    "A preset by the CLI's name: 'lrmate200id' (FANUC LR Mate 200iD), 'm10ia' (M-10iA), "
-                    "'r2000ic165f' (R-2000iC/165F). Raises NotFound for another name. (Robot model files, "
-                    "kinematics/robot_file.hpp, are bound when that header is merged.)")
+        .def_static(
+            "preset", [](const std::string& name) { return robot_preset(name); }, py::arg("name"),
+            "A preset by its short name, as the CLI's --robot: 'lrmate200id' (FANUC LR Mate 200iD), 'm10ia' "
+            "(M-10iA), 'r2000ic165f' (R-2000iC/165F); the library's long names (fanuc_lrmate_200id) work too. "
+            "Raises NotFound for another name, listing the presets.")
         .def_static(
             "preset_names",
             []() {
                 std::vector<std::string> v;
-                for (const auto& p : presets) v.emplace_back(p.name);
+                for (const auto& p : robot_presets()) v.emplace_back(p.name);
                 return v;
             },
-            "The names Robot.preset accepts.")
+            "The short names Robot.preset accepts.")
+        .def_static(
+            "from_json",
+            [](const std::string& text, const std::string& source) { return robot_from_json(text, source); },
+            py::arg("text"), py::arg("source") = "model",
+            "A robot from the text of a model file (docs/kinematics.md, robot model files). Every bad field raises "
+            "cellframe.Error naming source:line:column, the field, the value found and what is expected.")
+        .def_static(
+            "from_file", [](const std::filesystem::path& path) { return read_robot_file(path); }, py::arg("path"),
+            "A robot from a model file (FILE.json, as `cellframe robot show NAME --json` writes it). IoError, "
+            "ParseError or ResourceLimit (over 1 MiB) name the file.")
+        .def(
+            "to_json", [](const Robot& r) { return robot_to_json(r.model()); },
+            "The model file text of this robot: Robot.from_json(r.to_json()) gives the same robot exactly.")
         .def_property_readonly("model", &Robot::model)
         .def_property_readonly("name", &Robot::name)
         .def(
@@ -392,6 +381,9 @@ void bind_core_kinematics(py::module_& m) {
     robots_m.def("fanuc_m10ia", &robots::fanuc_m10ia, "FANUC M-10iA (1420 mm reach).");
     robots_m.def("fanuc_r2000ic_165f", &robots::fanuc_r2000ic_165f, "FANUC R-2000iC/165F (2655 mm reach).");
 
+    m.def(
+        "load_robot", [](const std::string& name_or_path) { return load_robot(name_or_path); }, py::arg("name_or_path"),
+        "A preset by name (Robot.preset) or a model file by path (Robot.from_file), as the CLI's --robot.");
     m.def(
         "fk",
         [](const Robot& r, const py::handle& q, const std::optional<Pose>& tool) { return forward_any(r, q, tool); },

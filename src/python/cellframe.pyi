@@ -302,6 +302,14 @@ class Robot:
         """'lrmate200id', 'm10ia', 'r2000ic165f'."""
     @staticmethod
     def preset_names() -> List[str]: ...
+    @staticmethod
+    def from_json(text: str, source: str = "model") -> Robot:
+        """A robot from the text of a model file (docs/kinematics.md)."""
+    @staticmethod
+    def from_file(path: PathLike) -> Robot:
+        """A robot from a model file (FILE.json)."""
+    def to_json(self) -> str:
+        """The model file text of this robot (exact round trip)."""
     @property
     def model(self) -> RobotModel: ...
     @property
@@ -333,6 +341,8 @@ class robots:
     @staticmethod
     def fanuc_r2000ic_165f() -> Robot: ...
 
+def load_robot(name_or_path: str) -> Robot:
+    """A preset by name or a model file by path, as the CLI's --robot."""
 def fk(robot: Robot, joints: ArrayLike, flange_T_tool: Optional[Pose] = None) -> Union[Pose, NDArray]: ...
 def ik(robot: Robot, base_T_flange: Union[Pose, ArrayLike, Sequence[Pose]],
        config: Optional[Config] = None) -> Union[List[IkSolution], IkBatch, NDArray]: ...

@@ -103,7 +103,7 @@ def test_frames_and_points():
 
 
 def test_robots():
-    raises("NotFound", cf.Robot.preset, "lrmate", match="lrmate200id, m10ia, r2000ic165f")
+    raises("NotFound", cf.Robot.preset, "lrmate", match="lrmate200id (fanuc_lrmate_200id), m10ia")
     r = cf.Robot.preset("lrmate200id")
     raises("SizeMismatch", r.forward, [0, 0, 0, 0, 0], match="J1..J6")
     raises("SizeMismatch", r.forward, np.zeros((3, 5)))
