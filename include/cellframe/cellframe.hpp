@@ -44,3 +44,8 @@
 #include "cellframe/fanuc/ls.hpp"
 #include "cellframe/fanuc/ls_edit.hpp"
 #include "cellframe/fanuc/ls_representation.hpp"
+
+// report: self-contained HTML reports with SVG plots
+#include "cellframe/report/html.hpp"
+#include "cellframe/report/reports.hpp"
+#include "cellframe/report/svg.hpp"

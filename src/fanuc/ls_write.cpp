@@ -624,9 +624,13 @@ OutputTarget inspect_output(const std::filesystem::path& out_path) {
     return t;
 }
 
-WriteResult write_ls(const Program& program, const std::filesystem::path& out_path, const WriteOptions& options) {
+namespace {
+
+/// The write protocol of write_ls for any text; `program` (nullptr for write_text) adds the check
+/// against overwriting its input and names its file in messages.
+WriteResult write_atomically(const std::string& text, const std::filesystem::path& out_path,
+                             const WriteOptions& options, const Program* program, std::string_view suggested_name) {
     namespace fs = std::filesystem;
-    const std::string text = to_ls_text(program);  // first: nothing is written if this throws
     const OutputTarget target = inspect_output(out_path);
     const std::string shown = out_path.string();
     const std::string via = through(target);
@@ -635,8 +639,7 @@ WriteResult write_ls(const Program& program, const std::filesystem::path& out_pa
             // before the overwrite checks: a directory is never replaced, whatever the options allow
             detail::fail(ErrorCode::IoError, "cannot write '", shown, "'", via,
                          ": it is a directory; give a file name such as '",
-                         (out_path / (program.name.empty() ? std::string("PROG.LS") : program.name + ".LS")).string(),
-                         "'");
+                         (out_path / std::string(suggested_name)).string(), "'");
         case OutputTarget::Kind::Other:
             detail::fail(ErrorCode::IoError, "cannot write '", shown, "'", via, ": it is ", target.kind_name,
                          ", not a regular file; only a regular file or a new name is written, whatever the options "
@@ -651,14 +654,14 @@ WriteResult write_ls(const Program& program, const std::filesystem::path& out_pa
         case OutputTarget::Kind::Regular: break;
     }
     const bool exists = target.kind == OutputTarget::Kind::Regular;
-    if (!program.source_path.empty() && !options.allow_overwrite_input) {
+    if (program != nullptr && !program->source_path.empty() && !options.allow_overwrite_input) {
         bool same = false;
         std::error_code e1;
         std::error_code e2;
-        if (exists && fs::exists(program.source_path, e1))
-            same = fs::equivalent(program.source_path, out_path, e2) && !e2;
+        if (exists && fs::exists(program->source_path, e1))
+            same = fs::equivalent(program->source_path, out_path, e2) && !e2;
         if (!same) {
-            const fs::path a = fs::weakly_canonical(program.source_path, e1);
+            const fs::path a = fs::weakly_canonical(program->source_path, e1);
             const fs::path b = fs::weakly_canonical(out_path, e2);
             same = !e1 && !e2 && a == b;
         }
@@ -829,6 +832,18 @@ WriteResult write_ls(const Program& program, const std::filesystem::path& out_pa
     }
 #endif
     return WriteResult{dest, target.link, exists};
+}
+
+}  // namespace
+
+WriteResult write_ls(const Program& program, const std::filesystem::path& out_path, const WriteOptions& options) {
+    const std::string text = to_ls_text(program);  // first: nothing is written if this throws
+    return write_atomically(text, out_path, options, &program,
+                            program.name.empty() ? std::string("PROG.LS") : program.name + ".LS");
+}
+
+WriteResult write_text(std::string_view text, const std::filesystem::path& out_path, const WriteOptions& options) {
+    return write_atomically(std::string(text), out_path, options, nullptr, "FILE");
 }
 
 // ---- public: numbers -------------------------------------------------------------------------

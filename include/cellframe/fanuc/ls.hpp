@@ -388,6 +388,11 @@ struct WriteResult {
 /// read-only and allow_replace_read_only is false; and whatever to_ls_text throws.
 WriteResult write_ls(const Program& program, const std::filesystem::path& out_path, const WriteOptions& options = {});
 
+/// Writes `text` to `out_path` by the protocol of write_ls (atomic, links followed, the same
+/// refusals; WriteOptions::allow_overwrite_input does not apply): for the other files cellframe
+/// writes, e.g. the HTML reports of report/reports.hpp. Throws as write_ls.
+WriteResult write_text(std::string_view text, const std::filesystem::path& out_path, const WriteOptions& options = {});
+
 // ---- number format -------------------------------------------------------------------------
 
 /// A value as FANUC prints it in /POS: 3 decimals, rounded; the leading zero of |v| < 1 dropped
