@@ -33,8 +33,8 @@ double attribute_of(const std::string& svg, const std::string& tag, const std::s
 
 /// Every way a page can fetch something or run code.
 ::testing::AssertionResult self_contained(const std::string& text) {
-    static const char* forbidden[] = {"<script", "http:", "https:", "url(", "@import", "src=", "href=", "<link",
-                                      "<iframe", "<object", "<embed", "<img", "javascript:", "xlink:"};
+    static const char* forbidden[] = {"<script", "http:",   "https:",  "url(",   "@import", "src=",        "href=",
+                                      "<link",   "<iframe", "<object", "<embed", "<img",    "javascript:", "xlink:"};
     for (const char* f : forbidden) {
         if (text.find(f) != std::string::npos) return ::testing::AssertionFailure() << "found \"" << f << "\"";
     }
@@ -47,7 +47,11 @@ TEST(ReportSvg, PointLandsOnItsPixel) {
     p.title = "t";
     p.x = {"X", "mm", 0.0, 100.0};
     p.y = {"Y", "mm", -50.0, 50.0};
-    p.series.push_back({"a", {{0, -50}, {100, 50}, {25, 0}}, report::SeriesStyle::Points, report::Marker::Circle, 1,
+    p.series.push_back({"a",
+                        {{0, -50}, {100, 50}, {25, 0}},
+                        report::SeriesStyle::Points,
+                        report::Marker::Circle,
+                        1,
                         {"p0", "p1", "p2"}});
     const report::PlotFrame f = report::plot_frame(p);
     const std::string svg = report::render_svg(p);
@@ -138,8 +142,10 @@ TEST(ReportSvg, RefusesNonFiniteAndBadSizes) {
     EXPECT_CELLFRAME_ERROR((void)report::render_svg(p), ErrorCode::InvalidArgument, {"50 x 400 px", "at least 120"});
     p.width = 640;
     p.x = {"X", "mm", 5.0, 5.0};
-    EXPECT_CELLFRAME_ERROR((void)report::render_svg(p), ErrorCode::InvalidArgument, {"from 5.000 to 5.000", "below the maximum"});
-    EXPECT_CELLFRAME_ERROR((void)report::bar_chart("b", {"a"}, {{"v", {1.0, 2.0}, 1}}, {}), ErrorCode::SizeMismatch, {"2 values for 1 categories"});
+    EXPECT_CELLFRAME_ERROR((void)report::render_svg(p), ErrorCode::InvalidArgument,
+                           {"from 5.000 to 5.000", "below the maximum"});
+    EXPECT_CELLFRAME_ERROR((void)report::bar_chart("b", {"a"}, {{"v", {1.0, 2.0}, 1}}, {}), ErrorCode::SizeMismatch,
+                           {"2 values for 1 categories"});
     report::HeatMap hm{"h", {"a", "b"}, {1, 0, 0}, -1, 1, ""};
     EXPECT_CELLFRAME_ERROR((void)report::render_svg(hm), ErrorCode::SizeMismatch, {"3 values for 2 labels"});
 }
@@ -149,7 +155,8 @@ TEST(ReportSvg, HeatColoursAreTheScaleEnds) {
     EXPECT_EQ(report::heat_colour(0, -1, 1), "#FFFFFF");
     EXPECT_EQ(report::heat_colour(1, -1, 1), "#D55E00");
     EXPECT_EQ(report::heat_colour(7, -1, 1), "#D55E00");  // clamped
-    const std::string svg = report::render_svg(report::HeatMap{"c", {"J1 a", "J2 <b>"}, {1, -0.5, -0.5, 1}, -1, 1, "hm"});
+    const std::string svg =
+        report::render_svg(report::HeatMap{"c", {"J1 a", "J2 <b>"}, {1, -0.5, -0.5, 1}, -1, 1, "hm"});
     EXPECT_NE(svg.find("J2 &lt;b&gt;"), std::string::npos);
     EXPECT_EQ(svg.find("<b>"), std::string::npos);
 }
@@ -158,12 +165,12 @@ TEST(ReportEscape, EveryMarkupCharacterAndBadByte) {
     EXPECT_EQ(report::escape_xml("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
     EXPECT_EQ(report::escape_xml("tab\tnl\n"), "tab\tnl\n");
     EXPECT_EQ(report::escape_xml(std::string("x\x01y\x7f", 4)), "x\xEF\xBF\xBDy\xEF\xBF\xBD");
-    EXPECT_EQ(report::escape_xml("Gr\xC3\xBC\xC3\x9F"), "Gr\xC3\xBC\xC3\x9F");  // valid UTF-8 kept
-    EXPECT_EQ(report::escape_xml("\xFC"), "\xEF\xBF\xBD");                    // Latin-1 ü: not UTF-8
-    EXPECT_EQ(report::escape_xml("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");    // overlong '/'
+    EXPECT_EQ(report::escape_xml("Gr\xC3\xBC\xC3\x9F"), "Gr\xC3\xBC\xC3\x9F");              // valid UTF-8 kept
+    EXPECT_EQ(report::escape_xml("\xFC"), "\xEF\xBF\xBD");                                  // Latin-1 ü: not UTF-8
+    EXPECT_EQ(report::escape_xml("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // overlong '/'
     EXPECT_EQ(report::escape_xml("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // surrogate
-    EXPECT_EQ(report::escape_xml("\xC2\x85"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // C1 control NEL
-    EXPECT_EQ(report::escape_xml("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // truncated
+    EXPECT_EQ(report::escape_xml("\xC2\x85"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // C1 control NEL
+    EXPECT_EQ(report::escape_xml("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // truncated
     // random bytes: the result never holds a raw markup character or a control
     std::mt19937_64 rng(7);
     for (int i = 0; i < 2000; ++i) {

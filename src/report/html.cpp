@@ -15,7 +15,8 @@ namespace cellframe::report {
 namespace {
 
 /// The style sheet: print-friendly, system fonts only (nothing fetched).
-constexpr std::string_view style = R"(body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",Arial,sans-serif;margin:24px auto;max-width:1340px;padding:0 16px;color:#1a1a1a;line-height:1.4}
+constexpr std::string_view style =
+    R"(body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",Arial,sans-serif;margin:24px auto;max-width:1340px;padding:0 16px;color:#1a1a1a;line-height:1.4}
 h1{font-size:1.6em;margin:0 0 .4em}h2{font-size:1.25em;margin:1.6em 0 .5em;border-bottom:1px solid #ccc}
 p{margin:.5em 0}dl.facts{display:grid;grid-template-columns:max-content auto;gap:2px 16px;margin:.5em 0}
 dl.facts dt{font-weight:600}dl.facts dd{margin:0;font-family:ui-monospace,"DejaVu Sans Mono",monospace;overflow-wrap:anywhere}

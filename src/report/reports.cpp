@@ -107,7 +107,8 @@ std::string name_of(std::span<const std::string> names, std::size_t i, std::stri
 /// Residual bars (one per input) against a limit line, in input order.
 Plot residual_bars(std::string title, const std::vector<std::string>& names, const std::vector<double>& values,
                    double limit_mm, std::string limit_label) {
-    Plot p = bar_chart(std::move(title), names, {{"residual", values, sky_blue}}, {"residual", "mm", 0.0, std::nullopt});
+    Plot p =
+        bar_chart(std::move(title), names, {{"residual", values, sky_blue}}, {"residual", "mm", 0.0, std::nullopt});
     if (limit_mm > 0) p.rules.push_back({limit_mm, std::move(limit_label), false, vermillion, true});
     p.bars[0].name.clear();
     return p;
@@ -139,7 +140,8 @@ std::string not_moved_reason(fanuc::EditStatus s) {
         case EditStatus::Unchanged: return "edited, but the values print the same";
         case EditStatus::Joint: return "joint representation (J1..J6): not edited without a robot model";
         case EditStatus::Untaught: return "untaught (******** values or UF/UT F)";
-        case EditStatus::NotSelected: return "not selected (outside the point range, the group or the frame: e.g. another UF)";
+        case EditStatus::NotSelected:
+            return "not selected (outside the point range, the group or the frame: e.g. another UF)";
         case EditStatus::Incremental: return "used by an INC motion (an increment, not a pose)";
         case EditStatus::PrefixedNames: return "RX..RR names (meaning unknown, left alone)";
         case EditStatus::Unreachable: return "the edited pose is out of the robot's reach";
@@ -322,9 +324,10 @@ std::string program_edit_report(const fanuc::Program& edited, const fanuc::EditR
             std::string list;
             const std::size_t shown = std::min<std::size_t>(pts.size(), 40);
             for (std::size_t i = 0; i < shown; ++i) list += (i ? ", " : "") + std::to_string(pts[i]);
-            if (shown < pts.size()) list += ", ... (" + std::to_string(pts.size() - shown) + " more in the table below)";
-            t.rows.push_back({std::string(fanuc::to_string(status)), std::to_string(pts.size()),
-                              not_moved_reason(status), list});
+            if (shown < pts.size())
+                list += ", ... (" + std::to_string(pts.size() - shown) + " more in the table below)";
+            t.rows.push_back(
+                {std::string(fanuc::to_string(status)), std::to_string(pts.size()), not_moved_reason(status), list});
         }
         if (t.rows.empty()) {
             doc.paragraph("Every point moved.");
@@ -345,8 +348,9 @@ std::string program_edit_report(const fanuc::Program& edited, const fanuc::EditR
     doc.section("Every change");
     Table t;
     t.caption = "One row per group of every position, in file order (X Y Z mm, W P R deg)";
-    t.header = {"point", "GP", "status", "UF", "UT", "X before", "Y before", "Z before", "W before", "P before",
-                "R before", "X after",  "Y after", "Z after", "W after", "P after", "R after", "moved (mm)", "reason"};
+    t.header = {"point",    "GP",       "status",   "UF",         "UT",      "X before", "Y before",
+                "Z before", "W before", "P before", "R before",   "X after", "Y after",  "Z after",
+                "W after",  "P after",  "R after",  "moved (mm)", "reason"};
     t.numeric = {0, 1, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17};
     t.id = "changes";
     t.rows.reserve(report.entries.size());
@@ -416,30 +420,34 @@ std::string tool_teach_report(std::span<const Pose> base_T_flange, const ToolFit
             f.points.push_back(project(flange[i], v));
             t.points.push_back(project(tips[i], v));
             // the tool from each flange to its tip
-            p.series.push_back({"", {project(flange[i], v), project(tips[i], v)}, SeriesStyle::Lines, Marker::None,
-                                sky_blue, {}});
+            p.series.push_back(
+                {"", {project(flange[i], v), project(tips[i], v)}, SeriesStyle::Lines, Marker::None, sky_blue, {}});
         }
         p.series.push_back(std::move(f));
         p.series.push_back(std::move(t));
-        p.series.push_back({"reference point", {project(fit.base_p_reference, v)}, SeriesStyle::Points,
-                            Marker::Diamond, vermillion, {"the fitted reference point"}});
+        p.series.push_back({"reference point",
+                            {project(fit.base_p_reference, v)},
+                            SeriesStyle::Points,
+                            Marker::Diamond,
+                            vermillion,
+                            {"the fitted reference point"}});
         return render_svg(p);
     };
     Document doc = start(info, "Tool (UTOOL) taught from " + std::to_string(n) + " touches");
     doc.section("Result");
     const Xyzwpr tcp = fit.flange_T_tool.xyzwpr();
-    doc.facts({{"UTOOL (X Y Z mm, W P R deg)", xyzwpr_text(tcp)},
-               {"TCP 1σ along flange x, y, z", format_vector(fit.tcp_sigma_mm) + " mm"},
-               {"reference point in R", format_vector(fit.base_p_reference) + " mm"},
-               {"residuals", "RMS " + mm(fit.rms_mm) + ", max " + mm(fit.max_mm) + " (limit " +
-                                 mm(tolerances.residual_warn_mm) + ")"},
-               {"σ per coordinate", mm(fit.sigma_mm) + " (" + std::to_string(fit.dof) + " degrees of freedom)"},
-               {"rotation between the touches", "largest " + deg(fit.max_relative_rotation_deg, 1) + ", weakest axis " +
-                                                    deg(fit.weakest_rotation_deg, 1) + " (limits " +
-                                                    deg(tolerances.min_rotation_deg, 1) + ", " +
-                                                    deg(tolerances.min_axis_spread_deg, 1) + ")"},
-               {"condition number", format_number(fit.condition_number, 2) + " (warning above " +
-                                        format_number(tolerances.condition_warn, 1) + ")"}});
+    doc.facts(
+        {{"UTOOL (X Y Z mm, W P R deg)", xyzwpr_text(tcp)},
+         {"TCP 1σ along flange x, y, z", format_vector(fit.tcp_sigma_mm) + " mm"},
+         {"reference point in R", format_vector(fit.base_p_reference) + " mm"},
+         {"residuals",
+          "RMS " + mm(fit.rms_mm) + ", max " + mm(fit.max_mm) + " (limit " + mm(tolerances.residual_warn_mm) + ")"},
+         {"σ per coordinate", mm(fit.sigma_mm) + " (" + std::to_string(fit.dof) + " degrees of freedom)"},
+         {"rotation between the touches",
+          "largest " + deg(fit.max_relative_rotation_deg, 1) + ", weakest axis " + deg(fit.weakest_rotation_deg, 1) +
+              " (limits " + deg(tolerances.min_rotation_deg, 1) + ", " + deg(tolerances.min_axis_spread_deg, 1) + ")"},
+         {"condition number", format_number(fit.condition_number, 2) + " (warning above " +
+                                  format_number(tolerances.condition_warn, 1) + ")"}});
     doc.warnings(warning_texts(fit.warnings));
     if (fit.warnings.empty()) doc.paragraph("No warnings: the touches agree within the limits.");
     doc.section("Touches");
@@ -516,8 +524,9 @@ std::string frame_teach_report(std::span<const Eigen::Vector3d> base_p_points, c
         f.emplace_back("system origin from the orient origin", mm(fit.origin_shift_mm));
     }
     doc.facts(f);
-    doc.paragraph("Three or four points determine the frame exactly: there are no residuals to check, so the "
-                  "distances and the angle above are the check (a touch on the wrong feature shows there).");
+    doc.paragraph(
+        "Three or four points determine the frame exactly: there are no residuals to check, so the "
+        "distances and the angle above are the check (a touch on the wrong feature shows there).");
     doc.warnings(warning_texts(fit.warnings));
     doc.section("Points");
     auto [top, side] = frame_views(pts, labels, fit.base_T_uf);
@@ -536,7 +545,8 @@ std::string frame_teach_report(std::span<const Eigen::Vector3d> base_p_points, c
 
 std::string frame_fit_report(std::span<const Eigen::Vector3d> frame_points,
                              std::span<const Eigen::Vector3d> base_p_measured, const FrameFit& fit,
-                             const FitFrameOptions& options, const ReportInfo& info, std::span<const std::string> names) {
+                             const FitFrameOptions& options, const ReportInfo& info,
+                             std::span<const std::string> names) {
     const std::size_t n = base_p_measured.size();
     if (frame_points.size() != n || fit.residual_mm.size() != n) {
         detail::fail(ErrorCode::SizeMismatch, "frame fit report: ", frame_points.size(), " frame points, ", n,
@@ -550,10 +560,11 @@ std::string frame_fit_report(std::span<const Eigen::Vector3d> frame_points,
         labels.push_back(name_of(names, i, "point") + ": residual " + mm(fit.residual_mm[i]));
     Document doc = start(info, "User frame (UFRAME) fitted to " + std::to_string(n) + " points");
     doc.section("Result");
-    doc.facts({{"UFRAME (X Y Z mm, W P R deg)", xyzwpr_text(fit.pose.xyzwpr())},
-               {"residuals", "RMS " + mm(fit.rms_mm) + ", max " + mm(fit.max_mm) + " (limit " +
-                                 mm(options.residual_warn_mm) + ")"},
-               {"spread of the frame points", format_vector(fit.frame_spread_mm, 1) + " mm (rms along principal axes)"}});
+    doc.facts(
+        {{"UFRAME (X Y Z mm, W P R deg)", xyzwpr_text(fit.pose.xyzwpr())},
+         {"residuals",
+          "RMS " + mm(fit.rms_mm) + ", max " + mm(fit.max_mm) + " (limit " + mm(options.residual_warn_mm) + ")"},
+         {"spread of the frame points", format_vector(fit.frame_spread_mm, 1) + " mm (rms along principal axes)"}});
     doc.warnings(warning_texts(fit.warnings));
     doc.section("Points");
     auto [top, side] = frame_views(pts, labels, fit.pose);
@@ -592,17 +603,17 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
     Document doc = start(info, "Calibration of " + (cal.robot_name.empty() ? std::string("a robot") : cal.robot_name));
     doc.section("Accuracy");
     std::vector<std::pair<std::string, std::string>> f = {
-        {"poses", std::to_string(n) + (cal.kind == MeasurementKind::Position ? " measured positions" : " cable lengths")},
+        {"poses",
+         std::to_string(n) + (cal.kind == MeasurementKind::Position ? " measured positions" : " cable lengths")},
         {"before (nominal model)", "mean " + mm(cal.nominal.stats.mean_mm) + ", RMS " + mm(cal.nominal.stats.rms_mm) +
                                        ", max " + mm(cal.nominal.stats.max_mm)},
         {"after (identified model)", "mean " + mm(cal.mean_mm) + ", RMS " + mm(cal.rms_mm) + ", max " + mm(cal.max_mm)},
         {"σ per measured coordinate", mm(cal.sigma_mm, 4)},
         {"iterations", std::to_string(cal.iterations)}};
     if (validation) {
-        f.emplace_back("validation poses (after)", std::to_string(validation->after.error_mm.size()) + ": mean " +
-                                                       mm(validation->after.mean_mm) + ", RMS " +
-                                                       mm(validation->after.rms_mm) + ", max " +
-                                                       mm(validation->after.max_mm));
+        f.emplace_back("validation poses (after)",
+                       std::to_string(validation->after.error_mm.size()) + ": mean " + mm(validation->after.mean_mm) +
+                           ", RMS " + mm(validation->after.rms_mm) + ", max " + mm(validation->after.max_mm));
     }
     doc.facts(f);
     doc.warnings(warning_texts(cal.warnings));
@@ -626,9 +637,11 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
                           {"error", "mm", 0.0, std::nullopt});
     bars.width = 1000;
     bars.id = "pose-errors";
-    if (cats.size() > 40) bars.note = std::to_string(cats.size()) + " poses, largest error before first (names in the table)";
-    doc.figure(render_svg(bars), "|predicted − measured| per pose with the nominal model (before) and the identified "
-                                 "model (after), in mm.");
+    if (cats.size() > 40)
+        bars.note = std::to_string(cats.size()) + " poses, largest error before first (names in the table)";
+    doc.figure(render_svg(bars),
+               "|predicted − measured| per pose with the nominal model (before) and the identified "
+               "model (after), in mm.");
     std::vector<BarGroup> hist_groups;
     if (have_before) hist_groups.push_back({"before", before, orange});
     hist_groups.push_back({"after", cal.residual_mm, blue});
@@ -649,8 +662,9 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
                     "The error at poses measured apart from the calibration: the accuracy to expect.");
     } else {
         doc.figure(render_svg(hist), "Histogram of the errors of the calibration poses.");
-        doc.paragraph("No validation poses were given: the errors above are at the poses the model was fitted to, "
-                      "which flatters it. Measure a few other poses and evaluate the calibration on them.");
+        doc.paragraph(
+            "No validation poses were given: the errors above are at the poses the model was fitted to, "
+            "which flatters it. Measure a few other poses and evaluate the calibration on them.");
     }
 
     doc.section("Parameters");
@@ -667,9 +681,10 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
         pt.row_class.push_back(identified ? "" : p.status == ParameterStatus::NotExcited ? "warn" : "muted");
     }
     doc.table(pt);
-    doc.paragraph("Unidentifiable parameters cannot be separated from others by any pose set and stay at nominal; "
-                  "not excited ones (highlighted) could be identified with other poses: add poses that move the "
-                  "joint named in the reason.");
+    doc.paragraph(
+        "Unidentifiable parameters cannot be separated from others by any pose set and stay at nominal; "
+        "not excited ones (highlighted) could be identified with other poses: add poses that move the "
+        "joint named in the reason.");
     if (cal.correlation.size > 0) {
         HeatMap hm;
         hm.title = "Correlation of the identified parameters";
@@ -678,8 +693,9 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
             hm.labels.push_back(idx < cal.parameters.size() ? cal.parameters[idx].name : "?");
         hm.labels.resize(cal.correlation.size);
         hm.values = cal.correlation.values;
-        doc.figure(render_svg(hm), "Correlation coefficients, −1 (blue) to +1 (vermillion): values near ±1 mean "
-                                   "the poses hardly tell the two parameters apart.");
+        doc.figure(render_svg(hm),
+                   "Correlation coefficients, −1 (blue) to +1 (vermillion): values near ±1 mean "
+                   "the poses hardly tell the two parameters apart.");
     }
     doc.section("Observability of the pose set");
     Table ot;
@@ -688,11 +704,12 @@ std::string calibration_report(const Calibration& cal, const ReportInfo& info, s
     ot.numeric = {1};
     ot.id = "observability";
     const ObservabilityIndices& o = cal.observability;
-    ot.rows = {{"O1", format_number(o.o1, 6), "geometric mean of the singular values / √m (Borm & Menq): larger is better"},
-               {"O2", format_number(o.o2, 6), "inverse condition number σ_L/σ₁ (Driels & Pathre): nearer 1 is better"},
-               {"O3", format_number(o.o3, 6), "smallest singular value (Nahvi, Hollerbach & Hayward)"},
-               {"O4", format_number(o.o4, 6), "noise amplification σ_L²/σ₁ (Nahvi & Hollerbach)"},
-               {"equations", std::to_string(o.equations), "m, the number of measured values"}};
+    ot.rows = {
+        {"O1", format_number(o.o1, 6), "geometric mean of the singular values / √m (Borm & Menq): larger is better"},
+        {"O2", format_number(o.o2, 6), "inverse condition number σ_L/σ₁ (Driels & Pathre): nearer 1 is better"},
+        {"O3", format_number(o.o3, 6), "smallest singular value (Nahvi, Hollerbach & Hayward)"},
+        {"O4", format_number(o.o4, 6), "noise amplification σ_L²/σ₁ (Nahvi & Hollerbach)"},
+        {"equations", std::to_string(o.equations), "m, the number of measured values"}};
     doc.table(ot);
 
     Table rt;

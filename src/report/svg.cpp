@@ -16,10 +16,10 @@ namespace cellframe::report {
 
 namespace {
 
-constexpr double margin_left = 78;    // px: tick labels and the y-axis label
-constexpr double margin_right = 24;   // px
-constexpr double margin_top = 52;     // px: title and legend
-constexpr double margin_bottom = 58;  // px: tick labels and the x-axis label
+constexpr double margin_left = 78;      // px: tick labels and the y-axis label
+constexpr double margin_right = 24;     // px
+constexpr double margin_top = 52;       // px: title and legend
+constexpr double margin_bottom = 58;    // px: tick labels and the x-axis label
 constexpr double category_margin = 70;  // px more under a bar chart's rotated category names
 constexpr std::size_t max_category_labels = 40;
 constexpr double min_picture_px = 120;
@@ -88,7 +88,7 @@ void append_marker(std::string& out, Marker m, const Eigen::Vector2d& p, const s
     const std::string x = px(p.x());
     const std::string y = px(p.y());
     std::string close = "/>";
-    if (!tip.empty()) close = "><title>" + escape_xml(tip) + "</title></" ;
+    if (!tip.empty()) close = "><title>" + escape_xml(tip) + "</title></";
     switch (m) {
         case Marker::Circle:
             out += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"3.5\" fill=\"" + c + "\"";
@@ -209,9 +209,9 @@ Eigen::Vector2d PlotFrame::pixel(const Eigen::Vector2d& data) const noexcept {
 
 PlotFrame plot_frame(const Plot& plot) {
     if (!(plot.width >= min_picture_px) || !(plot.height >= min_picture_px)) {
-        detail::fail(ErrorCode::InvalidArgument, "plot '", plot.title, "': the picture is ", format_number(plot.width, 0),
-                     " x ", format_number(plot.height, 0), " px; give at least ", format_number(min_picture_px, 0),
-                     " px each way, so that the axes and labels fit");
+        detail::fail(ErrorCode::InvalidArgument, "plot '", plot.title, "': the picture is ",
+                     format_number(plot.width, 0), " x ", format_number(plot.height, 0), " px; give at least ",
+                     format_number(min_picture_px, 0), " px each way, so that the axes and labels fit");
     }
     for (const Axis* a : {&plot.x, &plot.y}) {
         if (a->min) check_finite(*a->min, "an axis minimum", plot.title);
@@ -315,8 +315,8 @@ std::string render_svg(const Plot& plot) {
     std::size_t points = 0;
     for (const Series& s : plot.series) points += s.points.size();
     out.reserve(2048 + points * 90);
-    out += "<svg class=\"plot\" width=\"" + px(plot.width) + "\" height=\"" +
-           px(plot.height) + "\" viewBox=\"0 0 " + px(plot.width) + " " + px(plot.height) + "\" role=\"img\"";
+    out += "<svg class=\"plot\" width=\"" + px(plot.width) + "\" height=\"" + px(plot.height) + "\" viewBox=\"0 0 " +
+           px(plot.width) + " " + px(plot.height) + "\" role=\"img\"";
     if (!plot.id.empty()) out += " id=\"" + escape_xml(plot.id) + "\"";
     out += " font-family=\"sans-serif\" font-size=\"13\"><title>" + escape_xml(plot.title) + "</title>";
     out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>";
@@ -364,16 +364,19 @@ std::string render_svg(const Plot& plot) {
     if (category_labels) {
         for (std::size_t i = 0; i < plot.categories.size(); ++i) {
             const Eigen::Vector2d p = f.pixel({static_cast<double>(i), f.y_min});
-            out += "<text x=\"" + px(p.x()) + "\" y=\"" + px(bottom + 12) + "\" text-anchor=\"end\" transform=\"rotate(-50 " +
-                   px(p.x()) + " " + px(bottom + 12) + ")\">" + escape_xml(plot.categories[i]) + "</text>";
+            out += "<text x=\"" + px(p.x()) + "\" y=\"" + px(bottom + 12) +
+                   "\" text-anchor=\"end\" transform=\"rotate(-50 " + px(p.x()) + " " + px(bottom + 12) + ")\">" +
+                   escape_xml(plot.categories[i]) + "</text>";
         }
     }
     out += "</g>";
     const double x_label_y = plot.height - (plot.note.empty() ? 12 : 28);
-    append_text(out, f.left + f.width / 2, x_label_y, axis_title(plot.x), "class=\"axis-label\" text-anchor=\"middle\"");
+    append_text(out, f.left + f.width / 2, x_label_y, axis_title(plot.x),
+                "class=\"axis-label\" text-anchor=\"middle\"");
     out += "<text class=\"axis-label\" text-anchor=\"middle\" transform=\"translate(18 " + px(f.top + f.height / 2) +
            ") rotate(-90)\">" + escape_xml(axis_title(plot.y)) + "</text>";
-    if (!plot.note.empty()) append_text(out, f.left, plot.height - 8, plot.note, "class=\"note\" font-style=\"italic\"");
+    if (!plot.note.empty())
+        append_text(out, f.left, plot.height - 8, plot.note, "class=\"note\" font-style=\"italic\"");
 
     // the data, clipped to the plot area
     out += "<g class=\"data\">";
@@ -384,8 +387,8 @@ std::string render_svg(const Plot& plot) {
         for (std::size_t i = 0; i < b.left.size(); ++i) {
             const Eigen::Vector2d a = f.pixel({b.left[i], std::max(b.height[i], 0.0)});
             const Eigen::Vector2d c = f.pixel({b.right[i], std::min(b.height[i], 0.0)});
-            out += "<rect x=\"" + px(a.x()) + "\" y=\"" + px(a.y()) + "\" width=\"" + px(c.x() - a.x()) + "\" height=\"" +
-                   px(c.y() - a.y()) + "\"";
+            out += "<rect x=\"" + px(a.x()) + "\" y=\"" + px(a.y()) + "\" width=\"" + px(c.x() - a.x()) +
+                   "\" height=\"" + px(c.y() - a.y()) + "\"";
             if (i < b.labels.size() && !b.labels[i].empty()) {
                 out += "><title>" + escape_xml(b.labels[i]) + "</title></rect>";
             } else {
@@ -404,8 +407,8 @@ std::string render_svg(const Plot& plot) {
             append_text(out, x + 4, f.top + 14, r.label, "fill=\"" + c + "\"");
         } else {
             const double y = f.pixel({0, r.value}).y();
-            out += "<line class=\"rule\" x1=\"" + px(f.left) + "\" y1=\"" + px(y) + "\" x2=\"" + px(right) + "\" y2=\"" +
-                   px(y) + "\" stroke=\"" + c + "\" stroke-width=\"1.5\"" + dash + "/>";
+            out += "<line class=\"rule\" x1=\"" + px(f.left) + "\" y1=\"" + px(y) + "\" x2=\"" + px(right) +
+                   "\" y2=\"" + px(y) + "\" stroke=\"" + c + "\" stroke-width=\"1.5\"" + dash + "/>";
             append_text(out, right - 4, y - 5, r.label, "text-anchor=\"end\" fill=\"" + c + "\"");
         }
     }
@@ -441,8 +444,8 @@ std::string render_svg(const Plot& plot) {
             const Eigen::Vector2d u = d / len, n(-u.y(), u.x());
             const double head = std::min(10.0, 0.5 * len);
             const Eigen::Vector2d b1 = q - head * u + 0.45 * head * n, b2 = q - head * u - 0.45 * head * n;
-            out += "<path d=\"M" + px(q.x()) + " " + px(q.y()) + "L" + px(b1.x()) + " " + px(b1.y()) + "L" + px(b2.x()) +
-                   " " + px(b2.y()) + "Z\" fill=\"" + c + "\"/>";
+            out += "<path d=\"M" + px(q.x()) + " " + px(q.y()) + "L" + px(b1.x()) + " " + px(b1.y()) + "L" +
+                   px(b2.x()) + " " + px(b2.y()) + "Z\" fill=\"" + c + "\"/>";
             append_text(out, q.x() + 8 * u.x() - 4, q.y() + 8 * u.y() + 5, a.label,
                         "fill=\"" + c + "\" font-weight=\"bold\"");
         } else if (!a.label.empty()) {
@@ -575,8 +578,8 @@ std::string render_svg(const HeatMap& map) {
     const double side = cell * static_cast<double>(n);
     const double width = left + side + 90, height = top + side + 20;
     std::string out;
-    out += "<svg class=\"plot heatmap\" width=\"" + px(width) + "\" height=\"" +
-           px(height) + "\" viewBox=\"0 0 " + px(width) + " " + px(height) + "\" role=\"img\"";
+    out += "<svg class=\"plot heatmap\" width=\"" + px(width) + "\" height=\"" + px(height) + "\" viewBox=\"0 0 " +
+           px(width) + " " + px(height) + "\" role=\"img\"";
     if (!map.id.empty()) out += " id=\"" + escape_xml(map.id) + "\"";
     out += " font-family=\"sans-serif\" font-size=\"13\"><title>" + escape_xml(map.title) + "</title>";
     out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>";

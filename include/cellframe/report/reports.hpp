@@ -107,7 +107,7 @@ struct ProgramEditOptions {
 
 /// Validation poses measured apart from the calibration poses (calibration::evaluate).
 struct ValidationSet {
-    std::vector<std::string> names;      ///< one per pose (empty: "validation 1", ...)
+    std::vector<std::string> names;       ///< one per pose (empty: "validation 1", ...)
     std::optional<AccuracyStats> before;  ///< with the nominal model, when known
     AccuracyStats after;                  ///< with the identified model
 };
@@ -128,10 +128,10 @@ struct ValidationSet {
 /// Residuals of points of a fit (grid dots, fixture points), for offset_report and
 /// alignment_report.
 struct ResidualSet {
-    std::string title;                 ///< e.g. "fixture in cell A"
-    std::vector<std::string> names;    ///< one per point
+    std::string title;                       ///< e.g. "fixture in cell A"
+    std::vector<std::string> names;          ///< one per point
     std::vector<Eigen::Vector3d> residuals;  ///< measured − fitted, mm
-    double warn_mm = 0.5;              ///< the limit drawn on the bars
+    double warn_mm = 0.5;                    ///< the limit drawn on the bars
 };
 
 /// The residual set of a FrameFit (names: "point 1", ... when empty).

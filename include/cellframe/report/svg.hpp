@@ -49,9 +49,9 @@ enum class Marker { Circle, Square, Triangle, Diamond, Cross, None };
 
 /// How a series is drawn.
 enum class SeriesStyle {
-    Points,        ///< markers only
-    Lines,         ///< a polyline through the points in order
-    LinesPoints,   ///< both
+    Points,       ///< markers only
+    Lines,        ///< a polyline through the points in order
+    LinesPoints,  ///< both
 };
 
 /// A named set of points (data units) drawn in one colour and marker.
@@ -88,7 +88,7 @@ struct BarSeries {
     std::string name;
     std::vector<double> left, right, height;
     std::size_t colour = 0;
-    double opacity = 1.0;  ///< < 1 for overlapping histograms
+    double opacity = 1.0;             ///< < 1 for overlapping histograms
     std::vector<std::string> labels;  ///< tooltip per bar (optional)
 };
 
@@ -112,7 +112,7 @@ struct Plot {
 
 /// Where the plot area lies in the picture and what it shows: the mapping of data to pixels.
 struct PlotFrame {
-    double left = 0, top = 0, width = 0, height = 0;  ///< the plot area, px
+    double left = 0, top = 0, width = 0, height = 0;    ///< the plot area, px
     double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< the data range shown
     std::vector<double> x_ticks, y_ticks;
     /// The pixel (SVG user units, y down) of a data point.
@@ -126,8 +126,8 @@ struct PlotFrame {
 /// height below 120 px or an axis with min ≥ max.
 [[nodiscard]] PlotFrame plot_frame(const Plot& plot);
 
-/// The plot as an <svg> element for inclusion in HTML (no XML declaration and no namespace attribute: HTML gives it), with class "plot",
-/// each series in a <g class="series"> holding <circle>/<rect>/<path> markers whose centres are
+/// The plot as an <svg> element for inclusion in HTML (no XML declaration and no namespace attribute: HTML gives it),
+/// with class "plot", each series in a <g class="series"> holding <circle>/<rect>/<path> markers whose centres are
 /// PlotFrame::pixel of the data, with 2 decimals. Throws as plot_frame.
 [[nodiscard]] std::string render_svg(const Plot& plot);
 
