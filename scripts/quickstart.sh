@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 # Debian 12 packages cellframe needs to build, test and benchmark.
 packages=(g++ cmake make pkg-config ccache libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev liborocos-kdl-dev python3)
+          libcli11-dev nlohmann-json3-dev liborocos-kdl-dev python3 chromium)
 # CI's extra tools: clang and its runtime for the fuzzer, clang-format for the layout check.
 if [[ "${CELLFRAME_FUZZ_DEPS:-0}" == 1 ]]; then packages+=(clang libclang-rt-14-dev clang-format); fi
 

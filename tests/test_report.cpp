@@ -30,8 +30,8 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 }
 
 ::testing::AssertionResult self_contained(const std::string& text) {
-    static const char* forbidden[] = {"<script", "http:", "https:", "url(", "@import", "src=", "href=", "<link",
-                                      "<iframe", "<object", "<embed", "<img", "javascript:", "xlink:"};
+    static const char* forbidden[] = {"<script", "http:",   "https:",  "url(",   "@import", "src=",        "href=",
+                                      "<link",   "<iframe", "<object", "<embed", "<img",    "javascript:", "xlink:"};
     for (const char* f : forbidden) {
         if (text.find(f) != std::string::npos) return ::testing::AssertionFailure() << "found \"" << f << "\"";
     }
@@ -69,15 +69,20 @@ std::string make_program(int n, std::uint64_t seed, std::vector<Xyzwpr>& values)
     std::string pos = "/POS\n";
     int line = 3;
     const auto cart = [](int p, int uf, const Xyzwpr& v, const std::string& comment = {}) {
-        return "P[" + std::to_string(p) + (comment.empty() ? "" : ":\"" + comment + "\"") + "]{\n   GP1:\n\tUF : " +
-               std::to_string(uf) + ", UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX = " + fanuc::format_ls_field(v.x) +
+        return "P[" + std::to_string(p) + (comment.empty() ? "" : ":\"" + comment + "\"") +
+               "]{\n   GP1:\n\tUF : " + std::to_string(uf) +
+               ", UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX = " + fanuc::format_ls_field(v.x) +
                "  mm,\tY = " + fanuc::format_ls_field(v.y) + "  mm,\tZ = " + fanuc::format_ls_field(v.z) +
                "  mm,\n\tW = " + fanuc::format_ls_field(v.w) + " deg,\tP = " + fanuc::format_ls_field(v.p) +
                " deg,\tR = " + fanuc::format_ls_field(v.r) + " deg\n};\n";
     };
     for (int i = 1; i <= n; ++i) {
-        const Xyzwpr v{std::round(u(rng) * 1000) / 1000, std::round(u(rng) * 1000) / 1000,
-                       std::round(u(rng) * 1000) / 1000 + 1000, 180, 0, 0};
+        const Xyzwpr v{std::round(u(rng) * 1000) / 1000,
+                       std::round(u(rng) * 1000) / 1000,
+                       std::round(u(rng) * 1000) / 1000 + 1000,
+                       180,
+                       0,
+                       0};
         values.push_back(v);
         pos += cart(i, 1, v, i == 1 ? "<b>&evil" : "");
         mn += std::to_string(line++) + ":L P[" + std::to_string(i) + "] 500mm/sec FINE    ;\n";
@@ -89,7 +94,8 @@ std::string make_program(int n, std::uint64_t seed, std::vector<Xyzwpr>& values)
            "]{\n   GP1:\n\tUF : F, UT : F,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX = ********  mm,\tY = ********  "
            "mm,\tZ = ********  mm,\n\tW = ******** deg,\tP = ******** deg,\tR = ******** deg\n};\n";
     pos += cart(n + 3, 2, {10, 20, 30, 180, 0, 0});
-    for (int k = n + 1; k <= n + 3; ++k) mn += std::to_string(line++) + ":J P[" + std::to_string(k) + "] 100% FINE    ;\n";
+    for (int k = n + 1; k <= n + 3; ++k)
+        mn += std::to_string(line++) + ":J P[" + std::to_string(k) + "] 100% FINE    ;\n";
     return "/PROG  BIGREP\n/ATTR\nDEFAULT_GROUP\t= 1,*,*,*,*;\n" + mn + pos + "/END\n";
 }
 
@@ -139,7 +145,7 @@ TEST(ReportProgramEdit, PointsLandOnTheirPixelsAndEveryChangeIsListed) {
     const std::string why = element(html, "not-moved", "table");
     EXPECT_NE(why.find("Joint"), std::string::npos);
     EXPECT_NE(why.find("NotSelected"), std::string::npos);
-    EXPECT_NE(html.find("1 points of other user frames"), std::string::npos);
+    EXPECT_NE(html.find("1 point of another user frame is in other coordinates"), std::string::npos);
     // the motion path in order: one polyline through the 30 points
     EXPECT_NE(top.find("data-name=\"path (after)\" data-count=\"30\""), std::string::npos);
     // the UF's axes
@@ -180,8 +186,8 @@ TEST(ReportTeach, ToolReportShowsEveryTouchAgainstTheLimit) {
     const Pose tool = Pose::from_xyzwpr({10, -5, 180, 0, 0, 0});
     const Eigen::Vector3d ref(800, 100, 300);
     std::vector<Pose> touches = testing::touches_for(tool, ref, testing::chapter_orientations(rng, 6));
-    touches[3] = Pose::from_rotation_translation(touches[3].rotation(),
-                                                  touches[3].translation() + Eigen::Vector3d(0.9, 0, 0));
+    touches[3] =
+        Pose::from_rotation_translation(touches[3].rotation(), touches[3].translation() + Eigen::Vector3d(0.9, 0, 0));
     TeachTolerances tol;
     const ToolFit fit = teach_tool_points(touches, tol);
     const std::vector<std::string> names = {"a", "b", "c", "d<x>", "e", "f"};
@@ -232,12 +238,13 @@ Calibration made_up_calibration(std::size_t poses) {
         c.nominal.stats.error_mm.push_back(1.0 + 2.0 * u(rng));
         c.residual_mm.push_back(0.05 + 0.1 * u(rng));
     }
-    c.parameters = {{"J2 a", ParameterKind::LinkLength, 2, 0, 0, false, 260, 260.31, 0.02, ParameterStatus::Identified, ""},
-                    {"J3 beta", ParameterKind::ParallelTwist, 3, 0, 0, true, 0, 0.01, 0.001, ParameterStatus::Identified, ""},
-                    {"J6 d", ParameterKind::JointDistance, 6, 0, 0, false, 80, 80, 0, ParameterStatus::Unidentifiable,
-                     "same as the target z"},
-                    {"J1 theta", ParameterKind::JointOffset, 1, 0, 0, true, 0, 0, 0, ParameterStatus::NotExcited,
-                     "J1 hardly moves in these poses"}};
+    c.parameters = {
+        {"J2 a", ParameterKind::LinkLength, 2, 0, 0, false, 260, 260.31, 0.02, ParameterStatus::Identified, ""},
+        {"J3 beta", ParameterKind::ParallelTwist, 3, 0, 0, true, 0, 0.01, 0.001, ParameterStatus::Identified, ""},
+        {"J6 d", ParameterKind::JointDistance, 6, 0, 0, false, 80, 80, 0, ParameterStatus::Unidentifiable,
+         "same as the target z"},
+        {"J1 theta", ParameterKind::JointOffset, 1, 0, 0, true, 0, 0, 0, ParameterStatus::NotExcited,
+         "J1 hardly moves in these poses"}};
     c.estimated = {0, 1};
     c.correlation = {2, {1.0, 0.93, 0.93, 1.0}};
     c.observability = {0.1, 0.01, 0.5, 0.02, {3, 1}, poses * 3};

@@ -41,6 +41,7 @@
 #include "json.hpp"
 #include "ls_common.hpp"
 #include "progress.hpp"
+#include "report_output.hpp"
 #include "robot_model.hpp"
 
 namespace cellframe::cli {
@@ -445,6 +446,7 @@ struct CalibrateOptions {
     std::size_t min_poses = 30;
     bool force = false;
     bool json = false;
+    std::string report;  ///< --report FILE.html
 };
 
 void run_calibrate(const CalibrateOptions& o) {
@@ -463,6 +465,7 @@ void run_calibrate(const CalibrateOptions& o) {
             throw UsageError(message("-o ", o.out, " exists: give --force to replace it, or another name"));
         }
     }
+    check_report_path(o.report, o.force, {o.file, o.out});
     const CsvFile csv = read_csv(o.file, layouts, "calibrate", help);
     const MeasurementKind kind =
         csv.kind == CsvKind::JointsPoint ? MeasurementKind::Position : MeasurementKind::CableLength;
@@ -488,7 +491,11 @@ void run_calibrate(const CalibrateOptions& o) {
     }
     progress.done();
     const json file_json = calibration_json(cal);
+    const std::string html =
+        o.report.empty() ? std::string()
+                         : report::calibration_report(cal, report_info("calibrate", o.file), row_names(csv.rows));
     if (!o.out.empty()) write_text_file(o.out, file_json.dump(2) + "\n", o.force, "-o");
+    if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.force)) << "\n";
     const std::vector<std::string> names = row_names(csv.rows);
 
     if (o.json) {
@@ -555,10 +562,12 @@ struct CompensateOptions {
     OutputOptions out;
     bool brief = false;
     bool json = false;
+    std::string report;  ///< --report FILE.html
 };
 
 void run_compensate(const CompensateOptions& o) {
     const std::filesystem::path out = resolve_output(o.file, o.out);
+    check_report_path(o.report, o.out.force, {o.file, out});
     const Robot robot = load_robot(o.robot);
     const Calibration cal = read_calibration(o.calibration, robot, "--calibration");
     FrameTable frames;
@@ -595,7 +604,13 @@ void run_compensate(const CompensateOptions& o) {
     progress.stage("compensating " + o.file);
     const fanuc::EditReport r = fanuc::compensate(prog, cal, robot, frames);
     progress.done();
+    report::ProgramEditOptions what;
+    what.edit = "compensation for the identified robot (" + o.calibration + ")";
+    const std::string html = o.report.empty()
+                                 ? std::string()
+                                 : report::program_edit_report(prog, r, report_info("ls compensate", o.file), what);
     const std::string written = finish_output(prog, out, o.out);
+    if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
     if (o.json) {
         json head = {{"command", "ls compensate"},
                      {"input", o.file},
@@ -637,6 +652,7 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
         ->check(CLI::Range(1, 100000));
     cal->add_flag("--force", co->force, "Replace an existing output file");
     cal->add_flag("--json", co->json, "Print JSON (full double precision)");
+    add_report_option(*cal, co->report);
     cal->footer(
         "Example: cellframe calibrate --robot lrmate200id tracker.csv -o cal.json\n"
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");
@@ -692,6 +708,7 @@ void add_ls_compensate_command(CLI::App& ls, Action& action) {
     s->add_option("--utool", o->utools, "A tool the points use, as identified (repeatable)")
         ->type_name("N=X,Y,Z,W,P,R");
     add_output_options(*s, o->out);
+    add_report_option(*s, o->report);
     s->add_flag("--brief", o->brief, "Summary only");
     s->add_flag("--json", o->json, "Print JSON (full double precision)");
     s->footer(

@@ -20,14 +20,15 @@
 #include "alignment.hpp"
 #include "common.hpp"
 #include "json.hpp"
+#include "report_output.hpp"
 
 namespace cellframe::cli {
 
 namespace {
 
 struct CellAlignOptions {
-    std::string points_a, points_b;
-    bool json = false;
+    std::string points_a, points_b, report;
+    bool json = false, force = false;
 };
 
 /// "X,Y,Z,W,P,R" with 15 significant digits: the pose as an option value, close enough to the
@@ -64,7 +65,31 @@ Uncertainty uncertainty(const CellAlignment& c) {
 }
 
 void run_cell_align(const CellAlignOptions& o) {
+    check_report_path(o.report, o.force, {o.points_a, o.points_b});
     const Alignment al = align_from_points(o.points_a, o.points_b, "cell align");
+    if (!o.report.empty()) {
+        std::vector<report::ResidualSet> sets;
+        std::vector<Warning> warnings;
+        const auto add = [&](const std::optional<FrameFit>& fit, const std::vector<CsvRow>& rows, std::string title) {
+            if (!fit) return;
+            sets.push_back(report::residual_set(std::move(title), *fit, row_names(rows)));
+            warnings.insert(warnings.end(), fit->warnings.begin(), fit->warnings.end());
+        };
+        add(al.direct, al.rows_b, "cell B points fitted to cell A's");
+        add(al.fit_a, al.rows_a, "fixture in cell A");
+        add(al.fit_b, al.rows_b, "fixture in cell B");
+        report::ReportInfo info = report_info("cell align", o.points_a + ", " + o.points_b);
+        info.facts.emplace_back("alignment", al.method);
+        if (al.cells) {
+            const Uncertainty u = uncertainty(*al.cells);
+            info.facts.emplace_back("1 sigma", "translation " + format_number(u.translation_mm, 4) + " mm, rotation " +
+                                                   format_number(u.rotation_deg, 4) + " deg, at the points' centroid " +
+                                                   format_number(u.centroid_mm, 4) + " mm");
+        }
+        const std::string written =
+            write_report(o.report, report::alignment_report(al.baseB_T_baseA, sets, warnings, info), o.force);
+        std::cerr << "cellframe: " << printable(written) << "\n";
+    }
     const std::string option = "--base-b-t-base-a " + xyzwpr_option_text(al.baseB_T_baseA.xyzwpr());
     if (o.json) {
         json j = {{"command", "cell align"}, {"points_a", o.points_a}, {"points_b", o.points_b}};
@@ -130,10 +155,13 @@ void add_cell_commands(CLI::App& app, Action& action) {
         ->required()
         ->type_name("B.csv");
     s->add_flag("--json", o->json, "Print JSON (full double precision; ls transfer --alignment reads it back)");
+    add_report_option(*s, o->report);
+    s->add_flag("--force", o->force, "Replace an existing --report file");
     s->footer(
         "Lengths mm, angles deg; poses X,Y,Z,W,P,R with FANUC W, P, R. docs/cli.md, \"Cells and simulation\".\n"
         "Example: cellframe cell align --points-a align_a.csv --points-b align_b.csv\n"
         "         cellframe cell align --points-a align_a.csv --points-b align_b.csv --json > align.json\n"
+        "         cellframe cell align --points-a align_a.csv --points-b align_b.csv --report align.html\n"
         "         cellframe ls transfer PICK.ls --alignment align.json --uframe-a 1=1500,-300,200,0,0,15 -o "
         "PICK_B.ls");
     s->callback([&action, o] { action = [o] { run_cell_align(*o); }; });

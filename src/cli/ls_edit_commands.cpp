@@ -21,6 +21,7 @@
 #include "ls_common.hpp"
 #include "ls_robot.hpp"
 #include "progress.hpp"
+#include "report_output.hpp"
 
 namespace cellframe::cli {
 
@@ -253,6 +254,8 @@ struct FrameEdit {
     std::function<std::string(const Program&)> text_head;  ///< the text report's first lines
     /// The stderr note when --all-frames let the edit span several UFs (UTs), given their numbers.
     std::function<std::string(const std::set<int>&)> several_frames_note;
+    std::string report;                      ///< --report FILE.html (empty: none)
+    report::ProgramEditOptions report_what;  ///< the edit in words and its offset, for the report
 };
 
 /// Reads the program, edits it (a refusal of the selection worded with the options), writes it
@@ -261,6 +264,7 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
                     const RobotOptions& robot_options, bool as_json, bool brief, const FrameEdit& e) {
     const PointSelection sel = make_selection(sel_options);
     const std::filesystem::path out = resolve_output(file, out_options);
+    check_report_path(e.report, out_options.force, {file, out});
     const RobotSetup robot = prepare_robot(robot_options);
 
     Progress progress;
@@ -275,13 +279,20 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
         if (is_selection_error(error)) check_selection(prog, sel_options, sel, e.scope);
         throw;
     }
+    // the report first: nothing is written if it cannot be made
+    const std::string html = e.report.empty()
+                                 ? std::string()
+                                 : report::program_edit_report(prog, r, report_info(e.command, file), e.report_what);
     if (!out_options.dry_run) progress.stage("writing " + out.string());
     const std::string written = finish_output(prog, out, out_options);
+    const std::string report_written =
+        e.report.empty() ? std::string() : write_report(e.report, html, out_options.force);
     const std::set<int> frames = edited_frames(prog, r, e.scope == fanuc::FrameScope::OneUframe);
     progress.done();
 
     if (as_json) {
-        const json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
+        json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
+        if (!e.report.empty()) head["report"] = e.report;
         print_report_json(merge(merge(head, e.json_head), robot_json(r, robot)), r, prog);
     } else {
         std::cout << e.text_head(prog);
@@ -289,6 +300,7 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
         print_robot_report(prog, r, robot, brief);
         std::cout << printable(written) << "\n";
     }
+    if (!report_written.empty()) std::cerr << "cellframe: " << printable(report_written) << "\n";
     if (frames.size() > 1) std::cerr << "cellframe: note: " << e.several_frames_note(frames) << "\n";
     note_nothing_changed(r);
 }
@@ -296,7 +308,7 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
 // ---- ls shift -----------------------------------------------------------------------------------
 
 struct ShiftOptions {
-    std::string file, offset, old_frame, new_frame;
+    std::string file, offset, old_frame, new_frame, report;
     bool inverse = false, json = false, brief = false;
     SelectionOptions sel;
     OutputOptions out;
@@ -340,13 +352,16 @@ void run_shift(const ShiftOptions& o) {
     e.several_frames_note = [](const std::set<int>& ufs) {
         return "--all-frames: the same offset was applied in UF " + join_ints(ufs, " and UF ");
     };
+    e.report = o.report;
+    e.report_what.edit = "frame offset P' = O * P in each point's own UF (from the " + how + ")";
+    e.report_what.offset = O;
     run_frame_edit(o.file, o.sel, o.out, o.robot, o.json, o.brief, e);
 }
 
 // ---- ls tool-shift ------------------------------------------------------------------------------
 
 struct ToolShiftOptions {
-    std::string file, old_tool, new_tool;
+    std::string file, old_tool, new_tool, report;
     bool json = false, brief = false;
     SelectionOptions sel;
     OutputOptions out;
@@ -377,6 +392,9 @@ void run_tool_shift(const ToolShiftOptions& o) {
         return "--all-frames: the points of UT " + join_ints(uts, " and UT ") +
                " were all rewritten for the same tool change";
     };
+    e.report = o.report;
+    e.report_what.edit = "tool shift P' = P * new^-1 * old in each point's tool frame";
+    e.report_what.offset = X;
     run_frame_edit(o.file, o.sel, o.out, o.robot, o.json, o.brief, e);
 }
 
@@ -405,12 +423,14 @@ void add_ls_edit_commands(CLI::App& ls, Action& action) {
         add_selection_options(*s, o->sel, fanuc::FrameScope::OneUframe);
         add_robot_options(*s, o->robot, RobotEditKind::Shift);
         add_output_options(*s, o->out);
+        add_report_option(*s, o->report);
         s->add_flag("--brief", o->brief, "Print the summary only, not every point");
         s->add_flag("--json", o->json, "Print the report as JSON");
         s->footer(
             "Selection: the points to shift must lie in one UF (a moved fixture is one UF): give --uframe N, or "
             "--all-frames to apply the same offset in each UF; a selection that matches no point is an error.\n"
-            "Example: cellframe ls shift PICK.LS --offset 1.2,-0.8,0,0,0,0.3 --uframe 1 -o PICK_MOVED.LS");
+            "Example: cellframe ls shift PICK.LS --offset 1.2,-0.8,0,0,0,0.3 --uframe 1 -o PICK_MOVED.LS\n"
+            "         cellframe ls shift PICK.LS --offset 1.2,-0.8,0,0,0,0.3 --uframe 1 --dry-run --report shift.html");
         s->callback([&action, o] { action = [o] { run_shift(*o); }; });
     }
     // tool-shift
@@ -436,6 +456,7 @@ void add_ls_edit_commands(CLI::App& ls, Action& action) {
         add_selection_options(*s, o->sel, fanuc::FrameScope::OneUtool);
         add_robot_options(*s, o->robot, RobotEditKind::ToolShift);
         add_output_options(*s, o->out);
+        add_report_option(*s, o->report);
         s->add_flag("--brief", o->brief, "Print the summary only, not every point");
         s->add_flag("--json", o->json, "Print the report as JSON");
         s->footer(

@@ -27,6 +27,7 @@
 #include "json.hpp"
 #include "ls_common.hpp"
 #include "ls_robot.hpp"
+#include "report_output.hpp"
 
 namespace cellframe::cli {
 
@@ -48,6 +49,7 @@ constexpr const char* ut_table_limit =
 
 struct TransferOptions {
     std::string file, fixture_a, fixture_b, points_a, points_b, base_b_t_base_a, alignment;
+    std::string report;  ///< --report FILE.html
     std::vector<std::string> uframes_a, tools_a, tools_b;
     bool json = false, brief = false;
     SelectionOptions sel;
@@ -161,6 +163,7 @@ void run_transfer(const TransferOptions& o) {
     }
     const PointSelection sel = make_selection(o.sel);
     const std::filesystem::path out = resolve_output(o.file, o.out);
+    check_report_path(o.report, o.out.force, {o.file, out});
     const RobotSetup robot = prepare_robot(o.robot);
 
     const Alignment al = align(o);
@@ -182,7 +185,14 @@ void run_transfer(const TransferOptions& o) {
             sigma_of[{e.point, e.group}] = al.cells->transfer_sigma_mm(baseA_p, al.cells->sigma_mm);
         }
     }
+    report::ProgramEditOptions what;
+    what.edit = "transfer to cell B: each point by its UF's offset Oc (Eq. 22-24); baseB_T_baseA = " +
+                xyzwpr_text(al.baseB_T_baseA.xyzwpr());
+    const std::string html = o.report.empty()
+                                 ? std::string()
+                                 : report::program_edit_report(prog, r, report_info("ls transfer", o.file), what);
     const std::string written = finish_output(prog, out, o.out);
+    if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
 
     if (o.json) {
         json j = {{"command", "ls transfer"}, {"input", o.file}, {"output", output_json(out, o.out)}};
@@ -269,6 +279,7 @@ void add_ls_transfer_command(CLI::App& ls, Action& action) {
     add_selection_options(*s, o->sel);
     add_robot_options(*s, o->robot, RobotEditKind::Transfer);
     add_output_options(*s, o->out);
+    add_report_option(*s, o->report);
     s->add_flag("--brief", o->brief, "Print the summary only, not every point");
     s->add_flag("--json", o->json, "Print the report as JSON");
     s->callback([&action, o] { action = [o] { run_transfer(*o); }; });

@@ -20,6 +20,7 @@
 
 #include "common.hpp"
 #include "json.hpp"
+#include "report_output.hpp"
 
 namespace cellframe::cli {
 
@@ -51,8 +52,8 @@ Pose row_pose(const CsvRow& r) {
 // ---- teach tool -------------------------------------------------------------------------------
 
 struct ToolOptions {
-    std::string file, method = "points";
-    bool json = false;
+    std::string file, method = "points", report;
+    bool json = false, force = false;
     ToleranceOptions tol;
 };
 
@@ -62,6 +63,7 @@ void run_teach_tool(const ToolOptions& o) {
         throw UsageError("--method " + o.method + " is not a tool method: use points, three, six-xz or six-xy");
     }
     const TeachTolerances tol = make_tolerances(o.tol);
+    check_report_path(o.report, o.force, {o.file});
     const auto rows = read_csv(o.file, {{CsvKind::Pose, true}}, "teach tool",
                                "per row a flange pose x,y,z,w,p,r (mm, deg), recorded with UT 0")
                           .rows;
@@ -91,6 +93,16 @@ void run_teach_tool(const ToolOptions& o) {
                                    o.method == "six-xz" ? SixPointMethod::XZ : SixPointMethod::XY, tol);
     }
 
+    if (!o.report.empty()) {
+        report::ReportInfo info = report_info("teach tool --method " + o.method, o.file);
+        const std::vector<std::string> names = row_names(rows);
+        const std::string written =
+            write_report(o.report,
+                         report::tool_teach_report(touches, fit, tol, info,
+                                                   std::span<const std::string>(names).first(touches.size())),
+                         o.force);
+        std::cerr << "cellframe: " << printable(written) << "\n";
+    }
     if (o.json) {
         const json head = {{"command", "teach tool"}, {"method", o.method}, {"input", o.file}};
         print_json(merge(head, to_json(fit, row_names(rows))));
@@ -144,8 +156,8 @@ void run_teach_tool(const ToolOptions& o) {
 // ---- teach frame ------------------------------------------------------------------------------
 
 struct FrameOptions {
-    std::string file, method = "three", tool;
-    bool json = false;
+    std::string file, method = "three", tool, report;
+    bool json = false, force = false;
     ToleranceOptions tol;
 };
 
@@ -160,6 +172,7 @@ void run_teach_frame(const FrameOptions& o) {
         tool = parse_xyzwpr_option(o.tool, "--tool");
     }
     const TeachTolerances tol = make_tolerances(o.tol);
+    check_report_path(o.report, o.force, {o.file});
 
     if (o.method == "fit") {
         // 6 numbers per row could as well be poses (a tool-touch file): the header says (docs/cli.md)
@@ -175,6 +188,14 @@ void run_teach_frame(const FrameOptions& o) {
         FitFrameOptions fit_options;
         fit_options.residual_warn_mm = o.tol.residual_warn_mm;
         const FrameFit fit = fit_frame(frame_pts, measured, fit_options);
+        if (!o.report.empty()) {
+            const std::string written =
+                write_report(o.report,
+                             report::frame_fit_report(frame_pts, measured, fit, fit_options,
+                                                      report_info("teach frame --method fit", o.file), row_names(rows)),
+                             o.force);
+            std::cerr << "cellframe: " << printable(written) << "\n";
+        }
         if (o.json) {
             const json head = {{"command", "teach frame"}, {"method", "fit"}, {"input", o.file}};
             print_json(merge(head, to_json(fit, row_names(rows), "base_T_uf")));
@@ -229,6 +250,15 @@ void run_teach_frame(const FrameOptions& o) {
                                                  : teach_user_frame_four_point(pts[1], pts[2], pts[0], pts[3], tol);
     static const std::vector<std::string> names = {"Orient Origin Point", "X Direction Point", "Y Direction Point",
                                                    "System Origin"};
+    if (!o.report.empty()) {
+        std::vector<std::string> labels;
+        for (const auto& r : rows) labels.push_back(r.label);
+        const std::string written = write_report(
+            o.report,
+            report::frame_teach_report(pts, fit, report_info("teach frame --method " + o.method, o.file), labels),
+            o.force);
+        std::cerr << "cellframe: " << printable(written) << "\n";
+    }
     if (o.json) {
         const json head = {{"command", "teach frame"}, {"method", o.method}, {"input", o.file}};
         print_json(merge(head, to_json(fit, names, pts)));
@@ -285,7 +315,8 @@ void add_teach_commands(CLI::App& app, Action& action) {
             "pose x,y,z,w,p,r (mm, deg, recorded with UT 0) per row, an optional label first; '#' starts a comment; "
             "an optional header line name,x,y,z,w,p,r; ';'-separated with decimal commas too (P1;1041,17;-129,71;545;"
             "180;0;30), at most 1,000,000 rows (docs/cli.md, CSV files). Example: cellframe teach tool touches.csv "
-            "--method points. Six-point methods: the touches, then the orient origin, +X and +Z (six-xz) or +Y "
+            "--method points --report tool.html. Six-point methods: the touches, then the orient origin, +X and +Z "
+            "(six-xz) or +Y "
             "(six-xy) poses.");
         s->add_option("FILE", o->file, "CSV of flange poses")->required();
         s->add_option("--method", o->method, "points (3 or more touches, default), three (exactly 3), six-xz, six-xy")
@@ -293,6 +324,8 @@ void add_teach_commands(CLI::App& app, Action& action) {
             ->type_name("METHOD");
         add_tolerance_options(*s, o->tol, true);
         s->add_flag("--json", o->json, "Print JSON");
+        add_report_option(*s, o->report);
+        s->add_flag("--force", o->force, "Replace an existing --report file");
         s->callback([&action, o] { action = [o] { run_teach_tool(*o); }; });
     }
     {
@@ -312,6 +345,8 @@ void add_teach_commands(CLI::App& app, Action& action) {
             ->type_name("X,Y,Z,W,P,R");
         add_tolerance_options(*s, o->tol, false);
         s->add_flag("--json", o->json, "Print JSON");
+        add_report_option(*s, o->report);
+        s->add_flag("--force", o->force, "Replace an existing --report file");
         s->callback([&action, o] { action = [o] { run_teach_frame(*o); }; });
     }
 }

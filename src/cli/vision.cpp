@@ -34,6 +34,7 @@
 #include "common.hpp"
 #include "json.hpp"
 #include "ls_common.hpp"
+#include "report_output.hpp"
 
 namespace cellframe::cli {
 
@@ -52,6 +53,7 @@ struct VisionOffsetOptions {
     double score = 100.0;
     std::string ufcal, offset_frame, calibration_flange, flange_vis, reference_snap, found_snap, tool;
     std::string apply;
+    std::string report;  ///< --report FILE.html
     bool json = false, brief = false;
     SelectionOptions sel;
     OutputOptions out;
@@ -341,7 +343,7 @@ void print_result(const VisionResult& r, const VisionOffsetOptions& o) {
 void run_vision_offset(const VisionOffsetOptions& o) {
     // apply-only options without --apply would be silently ignored
     if (o.apply.empty()) {
-        if (!o.out.out.empty() || o.out.in_place || o.out.dry_run || o.out.force) {
+        if (!o.out.out.empty() || o.out.in_place || o.out.dry_run || (o.out.force && o.report.empty())) {
             throw UsageError("-o, --in-place, --dry-run and --force write a program: give --apply PROG.ls");
         }
         if (!o.sel.points.empty() || !o.sel.groups.empty() || o.sel.uframe_opt->count() > 0 ||
@@ -350,8 +352,25 @@ void run_vision_offset(const VisionOffsetOptions& o) {
             throw UsageError("the point selection options and --brief are for --apply PROG.ls");
         }
     }
+    if (o.apply.empty()) check_report_path(o.report, o.out.force);
     const VisionResult r = compute(o);
     if (o.apply.empty()) {
+        if (!o.report.empty()) {
+            std::vector<report::NamedFrame> frames = {{"vision frame", Pose::identity()},
+                                                      {"reference part", r.vis_T_obj_ref},
+                                                      {"found part", *r.vis_T_obj_found}};
+            report::ReportInfo info = report_info("vision offset --mode " + mode_name(r.mode), "");
+            info.title = "Vision offset, " + mode_name(r.mode) + " camera";
+            info.facts.emplace_back("frames drawn", "the parts in the vision frame (mm)");
+            const std::string written =
+                write_report(o.report,
+                             report::offset_report(r.offset,
+                                                   (r.tool_offset ? "a tool offset in " : "a frame offset in ") +
+                                                       r.frame + ": " + composition(r),
+                                                   frames, {}, {}, info),
+                             o.out.force);
+            std::cerr << "cellframe: " << printable(written) << "\n";
+        }
         if (o.json) {
             print_json(result_json(r, o));
         } else {
@@ -362,6 +381,7 @@ void run_vision_offset(const VisionOffsetOptions& o) {
 
     const fanuc::PointSelection sel = make_selection(o.sel);
     const std::filesystem::path out = resolve_output(o.apply, o.out);
+    check_report_path(o.report, o.out.force, {o.apply, out});
     fanuc::Program prog = fanuc::read_ls(o.apply);
     const fanuc::FrameScope scope = r.tool_offset ? fanuc::FrameScope::OneUtool : fanuc::FrameScope::OneUframe;
     fanuc::EditReport report;
@@ -371,7 +391,15 @@ void run_vision_offset(const VisionOffsetOptions& o) {
         if (is_selection_error(e)) check_selection(prog, o.sel, sel, scope);
         throw;
     }
+    report::ProgramEditOptions what;
+    what.edit =
+        std::string(r.tool_offset ? "vision tool offset " : "vision frame offset ") + composition(r) + " in " + r.frame;
+    what.offset = r.offset;
+    const std::string html = o.report.empty() ? std::string()
+                                              : report::program_edit_report(
+                                                    prog, report, report_info("vision offset --apply", o.apply), what);
     const std::string written = finish_output(prog, out, o.out);
+    if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
     const std::set<int> frames = edited_frames(prog, report, !r.tool_offset);
     if (o.json) {
         print_report_json(merge(result_json(r, o), {{"input", o.apply}, {"output", output_json(out, o.out)}}), report,
@@ -696,6 +724,7 @@ void add_vision_commands(CLI::App& app, Action& action) {
                 "With --apply: apply the same offset to the points of every UF (UT for gripper) selected (without "
                 "it, points of several are refused: give --uframe N or --utool N)");
     add_output_options(*s, o->out);
+    add_report_option(*s, o->report);
     s->add_flag("--brief", o->brief, "With --apply: print the summary only, not every point");
     s->add_flag("--json", o->json, "Print JSON (full double precision)");
     s->footer(

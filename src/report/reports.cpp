@@ -336,13 +336,14 @@ std::string program_edit_report(const fanuc::Program& edited, const fanuc::EditR
         }
     }
     doc.section("Points before and after");
-    doc.paragraph("Group 1 Cartesian points of UF " + std::to_string(uf) +
-                  " in that frame's coordinates (mm), with its axes at its origin; the line is the motion path "
-                  "through the points after the edit, in the order of the motion instructions." +
-                  (other_frame ? " " + std::to_string(other_frame) +
-                                     " points of other user frames are in other coordinates and not drawn (they are "
-                                     "in the table)."
-                               : std::string()));
+    doc.paragraph(
+        "Group 1 Cartesian points of UF " + std::to_string(uf) +
+        " in that frame's coordinates (mm), with its axes at its origin; the line is the motion path "
+        "through the points after the edit, in the order of the motion instructions." +
+        (other_frame ? " " + std::to_string(other_frame) +
+                           (other_frame == 1 ? " point of another user frame is" : " points of other user frames are") +
+                           " in other coordinates and not drawn (see the table)."
+                     : std::string()));
     doc.figures(view(View::Top), "Top view: X right, Y up (mm).", view(View::Side), "Side view: X right, Z up (mm).");
 
     doc.section("Every change");
@@ -505,7 +506,7 @@ std::string frame_teach_report(std::span<const Eigen::Vector3d> base_p_points, c
     const std::size_t n = base_p_points.size();
     check_names(names, n, "point");
     static constexpr const char* three[] = {"orient origin", "+X point", "+Y point"};
-    static constexpr const char* four[] = {"+X point", "+Y point", "orient origin", "system origin"};
+    static constexpr const char* four[] = {"orient origin", "+X point", "+Y point", "system origin"};
     std::vector<Eigen::Vector3d> pts(base_p_points.begin(), base_p_points.end());
     std::vector<std::string> labels;
     for (std::size_t i = 0; i < n; ++i) {

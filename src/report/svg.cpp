@@ -327,10 +327,13 @@ std::string render_svg(const Plot& plot) {
     const auto legend = [&](std::string_view name, std::size_t c, Marker m, bool bar) {
         if (name.empty()) return;
         const std::string col = colour(c);
-        if (bar) {
+        if (!bar && m == Marker::None) {
+            out += "<line x1=\"" + px(lx - 2) + "\" y1=\"36\" x2=\"" + px(lx + 11) + "\" y2=\"36\" stroke=\"" + col +
+                   "\" stroke-width=\"2\"/>";
+        } else if (bar) {
             out += "<rect x=\"" + px(lx) + "\" y=\"31\" width=\"10\" height=\"10\" fill=\"" + col + "\"/>";
         } else {
-            append_marker(out, m == Marker::None ? Marker::Circle : m, {lx + 5, 36}, col, {});
+            append_marker(out, m, {lx + 5, 36}, col, {});
         }
         append_text(out, lx + 14, 41, name);
         lx += 30 + 7.2 * static_cast<double>(name.size());

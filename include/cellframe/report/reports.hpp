@@ -89,7 +89,7 @@ struct ProgramEditOptions {
 /// A report of a user frame taught from three or four points (teach_user_frame_three_point /
 /// _four_point): the points and the frame's axes in top and side views of R, the distances and
 /// the angle between the taught directions, the warnings. `base_p_points` in the order of the
-/// method (three: origin, +X, +Y; four: +X, +Y, orient origin, system origin). Throws
+/// pendant's setup screen (three: orient origin, +X, +Y; four: orient origin, +X, +Y, system origin). Throws
 /// Error(SizeMismatch) when a non-empty names differs in length from the points.
 [[nodiscard]] std::string frame_teach_report(std::span<const Eigen::Vector3d> base_p_points, const UserFrameFit& fit,
                                              const ReportInfo& info, std::span<const std::string> names = {});

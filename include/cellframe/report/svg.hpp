@@ -104,7 +104,7 @@ struct Plot {
     std::vector<std::string> categories;  ///< category names of a bar chart (x = index)
     /// Same scale on both axes (mm per pixel), for views of points in space.
     bool equal_scale = false;
-    double width = 640;   ///< px, whole picture
+    double width = 600;   ///< px, whole picture (two fit side by side on a 1280 px page)
     double height = 400;  ///< px, whole picture
     std::string note;     ///< a line under the plot, e.g. "every 10th point drawn"
     std::string id;       ///< the svg element's id (escaped); empty: none
