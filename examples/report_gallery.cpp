@@ -47,7 +47,7 @@ std::string pallet_program() {
     for (int row = 0; row < 5; ++row) {
         for (int col = 0; col < 6; ++col) {
             const double x = 100.0 + 80.0 * col, y = 50.0 + 70.0 * row;
-            pos += cart(p, 1, x, y, 150.0);      // approach
+            pos += cart(p, 1, x, y, 150.0);     // approach
             pos += cart(p + 1, 1, x, y, 20.0);  // place
             mn += std::to_string(line++) + ":L P[" + std::to_string(p) + "] 1000mm/sec CNT50    ;\n";
             mn += std::to_string(line++) + ":L P[" + std::to_string(p + 1) + "] 200mm/sec FINE    ;\n";
@@ -55,10 +55,12 @@ std::string pallet_program() {
             p += 2;
         }
     }
-    pos += "P[61:\"HOME\"]{\n   GP1:\n\tUF : 1, UT : 1,\n\tJ1=     0.000 deg,\tJ2=     0.000 deg,\tJ3=     0.000 "
-           "deg,\n\tJ4=     0.000 deg,\tJ5=   -90.000 deg,\tJ6=     0.000 deg\n};\n";
-    pos += "P[62]{\n   GP1:\n\tUF : F, UT : F,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX = ********  mm,\tY = ********  "
-           "mm,\tZ = ********  mm,\n\tW = ******** deg,\tP = ******** deg,\tR = ******** deg\n};\n";
+    pos +=
+        "P[61:\"HOME\"]{\n   GP1:\n\tUF : 1, UT : 1,\n\tJ1=     0.000 deg,\tJ2=     0.000 deg,\tJ3=     0.000 "
+        "deg,\n\tJ4=     0.000 deg,\tJ5=   -90.000 deg,\tJ6=     0.000 deg\n};\n";
+    pos +=
+        "P[62]{\n   GP1:\n\tUF : F, UT : F,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX = ********  mm,\tY = ********  "
+        "mm,\tZ = ********  mm,\n\tW = ******** deg,\tP = ******** deg,\tR = ******** deg\n};\n";
     pos += cart(63, 2, 0, 0, 300);
     mn += std::to_string(line++) + ":J P[61:HOME] 100% FINE    ;\n";
     mn += std::to_string(line++) + ":  UFRAME_NUM=2 ;\n";
@@ -103,8 +105,8 @@ int main(int argc, char** argv) {
     {
         const Pose tool = Pose::from_xyzwpr({12.0, -4.0, 185.0, 0.0, 0.0, 0.0});
         const Eigen::Vector3d ref(900.0, 150.0, 250.0);
-        const double approach[6][3] = {{180, 0, 0}, {150, 20, 0}, {180, 40, 90}, {-140, -10, 45}, {170, -30, -60},
-                                       {160, 25, 150}};
+        const double approach[6][3] = {{180, 0, 0},     {150, 20, 0},    {180, 40, 90},
+                                       {-140, -10, 45}, {170, -30, -60}, {160, 25, 150}};
         std::vector<Pose> touches;
         for (const auto& a : approach) {
             const Pose orient = Pose::from_xyzwpr({0, 0, 0, a[0], a[1], a[2]});
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
             touches.push_back(flange);
         }
         touches[4] = Pose::from_rotation_translation(touches[4].rotation(),
-                                                      touches[4].translation() + Eigen::Vector3d(1.2, 0.0, 0.0));
+                                                     touches[4].translation() + Eigen::Vector3d(1.2, 0.0, 0.0));
         const TeachTolerances tol;
         const ToolFit fit = teach_tool_points(touches, tol);
         write(dir, "tool_teach.html", report::tool_teach_report(touches, fit, tol, {"", {{"method", "points"}}}));
@@ -165,7 +167,8 @@ int main(int argc, char** argv) {
         const Pose ref = vision_pose({250.0, 120.0, 0.0}, 0.0, 0.0, 0.0);
         const Pose found = vision_pose({262.0, 112.0, 8.0}, 0.0, 0.0, 0.0);
         const Pose O = fixed_camera_offset(ref, found);
-        const report::NamedFrame frames[] = {{"UF_cal", Pose::identity()}, {"reference part", ref}, {"found part", found}};
+        const report::NamedFrame frames[] = {
+            {"UF_cal", Pose::identity()}, {"reference part", ref}, {"found part", found}};
         write(dir, "vision_offset.html",
               report::offset_report(O, "in UF_cal (= the vision frame): P' = O * P, Offset,PR[x]", frames, {}, {},
                                     {"Vision offset, fixed camera", {{"mode", "fixed"}}}));
@@ -178,8 +181,10 @@ int main(int argc, char** argv) {
         const Pose baseB_T_fix = Pose::from_xyzwpr({1350, -180, 305, 0.2, -0.1, 10});
         std::vector<Eigen::Vector3d> in_a, in_b;
         for (const auto& f : fixture) {
-            in_a.push_back(baseA_T_fix * f + Eigen::Vector3d(uniform(rng, 0.05), uniform(rng, 0.05), uniform(rng, 0.05)));
-            in_b.push_back(baseB_T_fix * f + Eigen::Vector3d(uniform(rng, 0.05), uniform(rng, 0.05), uniform(rng, 0.05)));
+            in_a.push_back(baseA_T_fix * f +
+                           Eigen::Vector3d(uniform(rng, 0.05), uniform(rng, 0.05), uniform(rng, 0.05)));
+            in_b.push_back(baseB_T_fix * f +
+                           Eigen::Vector3d(uniform(rng, 0.05), uniform(rng, 0.05), uniform(rng, 0.05)));
         }
         in_b[3].z() += 0.7;  // one point measured on the wrong feature
         const CellAlignment al = align_cells(fixture, in_a, in_b);

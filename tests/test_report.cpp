@@ -175,7 +175,11 @@ TEST(ReportProgramEdit, LargeProgramsAreDecimatedInTheDrawingOnlyAndSaySo) {
     EXPECT_NE(html.find("every 5th point drawn (2500 in the largest series); the table lists all"), std::string::npos);
     const std::string top = element(html, "edit-top", "svg");
     EXPECT_NE(top.find("data-name=\"after\" data-count=\"500\""), std::string::npos);
-    EXPECT_EQ(count_of(element(html, "changes", "table"), "<tr"), rep.entries.size() + 1);
+    // a long table comes in chunks (each its own table, laid out when scrolled to): every row is there
+    const std::string changes = element(html, "changes", "div></div");
+    EXPECT_EQ(count_of(changes, "<tr"), rep.entries.size() + 1);
+    EXPECT_EQ(count_of(changes, "<div class=\"chunk\">"), (rep.entries.size() + 499) / 500);
+    EXPECT_NE(changes.find("<td>2500<td>1<td>Changed"), std::string::npos);
     opt.max_drawn_points = 0;
     EXPECT_CELLFRAME_ERROR((void)report::program_edit_report(prog, rep, {}, opt), ErrorCode::InvalidArgument,
                            {"max_drawn_points is 0"});

@@ -27,7 +27,8 @@ void check_report_path(const std::string& path, bool force, const std::vector<st
         std::error_code e1, e2;
         const fs::path a = fs::weakly_canonical(path, e1), b = fs::weakly_canonical(other, e2);
         if (!e1 && !e2 && a == b) {
-            throw UsageError(message("--report ", path, " is also the command's input or output file: give the report "
+            throw UsageError(message("--report ", path,
+                                     " is also the command's input or output file: give the report "
                                      "a name of its own, such as REPORT.html"));
         }
     }
