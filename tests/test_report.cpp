@@ -149,8 +149,8 @@ TEST(ReportProgramEdit, PointsLandOnTheirPixelsAndEveryChangeIsListed) {
     // the motion path in order: one polyline through the 30 points
     EXPECT_NE(top.find("data-name=\"path (after)\" data-count=\"30\""), std::string::npos);
     // the UF's axes
-    EXPECT_NE(top.find(">UF 1 x<"), std::string::npos);
-    EXPECT_NE(top.find(">UF 1 y<"), std::string::npos);
+    EXPECT_NE(top.find(">UF 1 (origin)<"), std::string::npos);
+    EXPECT_NE(top.find(">y<"), std::string::npos);
     EXPECT_EQ(html.find("point drawn"), std::string::npos);  // nothing decimated
 }
 
@@ -216,7 +216,7 @@ TEST(ReportTeach, FrameReportsThreePointAndFit) {
     const std::string html = report::frame_teach_report(pts, fit, {});
     EXPECT_TRUE(self_contained(html));
     EXPECT_NE(html.find("+X point"), std::string::npos);
-    EXPECT_NE(element(html, "frame-top", "svg").find(">UF x<"), std::string::npos);
+    EXPECT_NE(element(html, "frame-top", "svg").find(">UF (origin)<"), std::string::npos);
 
     const std::vector<Eigen::Vector3d> frame = {{0, 0, 0}, {100, 0, 0}, {0, 100, 0}, {100, 100, 0}};
     std::vector<Eigen::Vector3d> measured;
@@ -290,7 +290,7 @@ TEST(ReportOffsetAndAlignment, FramesAndResiduals) {
                                          {"found part", O * Pose::from_xyzwpr({100, 50, 0, 0, 0, 0})}};
     const std::string html = report::offset_report(O, "in UF_cal: P' = O * P", frames, {}, {}, {});
     EXPECT_TRUE(self_contained(html));
-    EXPECT_NE(element(html, "frames-top", "svg").find(">found part x<"), std::string::npos);
+    EXPECT_NE(element(html, "frames-top", "svg").find(">found part (origin)<"), std::string::npos);
 
     const std::vector<Eigen::Vector3d> frame = {{0, 0, 0}, {400, 0, 0}, {0, 300, 0}, {0, 0, 200}};
     std::vector<Eigen::Vector3d> measured;
@@ -300,7 +300,7 @@ TEST(ReportOffsetAndAlignment, FramesAndResiduals) {
     const report::ResidualSet sets[] = {report::residual_set("fixture in cell A", ff, {"F1", "F2", "F3", "F4"})};
     const std::string h2 = report::alignment_report(Pose::from_xyzwpr({10, 20, 0, 0, 0, 1}), sets, {}, {});
     EXPECT_TRUE(self_contained(h2));
-    EXPECT_NE(h2.find(">base A x<"), std::string::npos);
+    EXPECT_NE(h2.find(">base A (origin)<"), std::string::npos);
     EXPECT_NE(h2.find("id=\"residuals-1\""), std::string::npos);
     EXPECT_NE(h2.find(">F2<"), std::string::npos);
 }

@@ -44,8 +44,10 @@ std::string view_name(View v) {
     return "view";
 }
 
-/// The axes of a frame as three arrows of length `len` in view `v`.
-void add_frame_arrows(Plot& plot, const NamedFrame& f, View v, double len) {
+/// The axes of a frame as three arrows of length `len` in view `v`, labelled x, y, z at their
+/// tips, and its origin as a marker named in the legend (the `index`-th frame of the view: its
+/// own marker and colour).
+void add_frame_arrows(Plot& plot, const NamedFrame& f, View v, double len, std::size_t index = 0) {
     const Eigen::Vector3d o = f.T.translation();
     const std::size_t colours[3] = {vermillion, green, blue};
     const char* axes[3] = {"x", "y", "z"};
@@ -54,10 +56,18 @@ void add_frame_arrows(Plot& plot, const NamedFrame& f, View v, double len) {
         Arrow a;
         a.from = project(o, v);
         a.to = project(tip, v);
-        a.label = f.name.empty() ? axes[k] : f.name + " " + axes[k];
+        a.label = axes[k];
         a.colour = colours[k];
         plot.arrows.push_back(std::move(a));
     }
+    static constexpr Marker markers[] = {Marker::Diamond, Marker::Square, Marker::Circle, Marker::Triangle};
+    static constexpr std::size_t origin_colours[] = {black, purple, orange, sky_blue};
+    plot.series.push_back({f.name.empty() ? "origin" : f.name + " (origin)",
+                           {project(o, v)},
+                           SeriesStyle::Points,
+                           markers[index % 4],
+                           origin_colours[index % 4],
+                           {f.name}});
 }
 
 double extent_of(const std::vector<Eigen::Vector3d>& pts) {
@@ -125,7 +135,7 @@ Plot frame_view(std::string title, std::span<const NamedFrame> frames, View view
     p.x = axis_of(view, true);
     p.y = axis_of(view, false);
     p.equal_scale = true;
-    for (const NamedFrame& f : frames) add_frame_arrows(p, f, view, len);
+    for (std::size_t i = 0; i < frames.size(); ++i) add_frame_arrows(p, frames[i], view, len, i);
     return p;
 }
 
@@ -755,6 +765,7 @@ void residual_sections(Document& doc, std::span<const ResidualSet> sets) {
         doc.figure(render_svg(bars), "|measured − fitted| per point (mm).");
         Table t;
         t.caption = s.title + ": residual per point (mm)";
+        t.id = "residual-table-" + std::to_string(k);
         t.header = {"point", "dx", "dy", "dz", "|d|"};
         t.numeric = {1, 2, 3, 4};
         for (std::size_t i = 0; i < s.residuals.size(); ++i) {
@@ -804,7 +815,6 @@ std::string alignment_report(const Pose& baseB_T_baseA, std::span<const Residual
     doc.figures(render_svg(top), "Top view of base B: base A's axes where cell A's robot stands relative to cell B's.",
                 render_svg(side), "Side view.");
     residual_sections(doc, residuals);
-    (void)purple;
     return doc.html();
 }
 

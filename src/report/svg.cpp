@@ -285,7 +285,7 @@ PlotFrame plot_frame(const Plot& plot) {
             ylo -= 1;
             yhi += 1;
         }
-        const double pad = 0.06;  // a margin around the points, so that markers at the edge show whole
+        const double pad = 0.10;  // a margin around the points, so that markers and labels at the edge show whole
         const double sx = (xhi - xlo) * (1 + 2 * pad) / f.width;
         const double sy = (yhi - ylo) * (1 + 2 * pad) / f.height;
         const double s = std::max(sx, sy);
@@ -451,8 +451,11 @@ std::string render_svg(const Plot& plot) {
                    px(b2.x()) + " " + px(b2.y()) + "Z\" fill=\"" + c + "\"/>";
             append_text(out, q.x() + 8 * u.x() - 4, q.y() + 8 * u.y() + 5, a.label,
                         "fill=\"" + c + "\" font-weight=\"bold\"");
-        } else if (!a.label.empty()) {
-            append_text(out, q.x() + 4, q.y() - 4, a.label + " (along the view)", "fill=\"" + c + "\"");
+        } else {
+            // an axis along the line of sight: a ring around the origin (its label beside it)
+            out += "<circle cx=\"" + px(q.x()) + "\" cy=\"" + px(q.y()) + "\" r=\"7\" fill=\"none\" stroke=\"" + c +
+                   "\" stroke-width=\"1.5\"/>";
+            append_text(out, q.x() + 8, q.y() + 14, a.label, "fill=\"" + c + "\" font-weight=\"bold\"");
         }
         out += "</g>";
     }

@@ -37,7 +37,8 @@ EXPECTED = {
     "calibration": (["pose-errors", "error-histogram", "validation-errors", "correlation"],
                     {"parameters": None, "observability": 5, "pose-table": 40}),
     "vision_offset": (["frames-top", "frames-side"], {}),
-    "cell_alignment": (["frames-top", "frames-side", "residuals-1", "residuals-2"], {}),
+    "cell_alignment": (["frames-top", "frames-side", "residuals-1", "residuals-2"],
+                       {"residual-table-1": 4, "residual-table-2": 4}),
 }
 
 
