@@ -3,7 +3,7 @@
 //
 //   report_gallery [DIR]     writes DIR/program_edit.html, tool_teach.html, frame_teach.html,
 //                            calibration.html, vision_offset.html, cell_alignment.html
-//                            (DIR defaults to ./report_gallery)
+//                            (DIR defaults to ./report_pages)
 //
 // Every input is simulated here: a program of 60 points shifted by a fixture offset, six touches
 // of a reference point with one bad touch, a user frame from three points, a calibration of an
@@ -82,7 +82,7 @@ std::vector<Joints> random_joints(std::mt19937_64& rng, std::size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::filesystem::path dir = argc > 1 ? argv[1] : "report_gallery";
+    const std::filesystem::path dir = argc > 1 ? argv[1] : "report_pages";
     std::filesystem::create_directories(dir);
     std::mt19937_64 rng(16);
     std::printf("Reports written:\n");
