@@ -12,7 +12,10 @@
 #include <cellframe/teach/teach.hpp>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <regex>
 #include <string>
@@ -303,6 +306,29 @@ TEST(ReportOffsetAndAlignment, FramesAndResiduals) {
     EXPECT_NE(h2.find(">base A (origin)<"), std::string::npos);
     EXPECT_NE(h2.find("id=\"residuals-1\""), std::string::npos);
     EXPECT_NE(h2.find(">F2<"), std::string::npos);
+}
+
+TEST(ReportWrite, WriteTextFollowsTheWriteProtocol) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("cellframe_report_write_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path out = dir / "r.html";
+    fanuc::WriteOptions keep;
+    keep.allow_overwrite_existing = false;
+    const fanuc::WriteResult w = fanuc::write_text("<p>one</p>", out, keep);
+    EXPECT_EQ(w.written, out);
+    EXPECT_FALSE(w.replaced);
+    EXPECT_CELLFRAME_ERROR((void)fanuc::write_text("<p>two</p>", out, keep), ErrorCode::InvalidArgument,
+                           {"exists", "allow_overwrite_existing"});
+    EXPECT_TRUE(fanuc::write_text("<p>two</p>", out).replaced);
+    std::ifstream f(out);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), "<p>two</p>");
+    EXPECT_CELLFRAME_ERROR((void)fanuc::write_text("x", dir), ErrorCode::IoError, {"it is a directory"});
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+    EXPECT_EQ(files, 1u);  // no temporary left behind
+    fs::remove_all(dir);
 }
 
 }  // namespace
