@@ -3,6 +3,13 @@
 # skipped with the reason when Chromium is not installed).
 if(COMMAND cellframe_add_cli_test)
   cellframe_add_cli_test(report report.cmake)
+  # --report in the help of every command that has it
+  foreach(words "ls|shift" "ls|tool-shift" "ls|transfer" "ls|compensate" "teach|tool" "teach|frame" "calibrate"
+                "vision|offset" "cell|align")
+    string(REPLACE "|" "_" name "${words}")
+    string(REPLACE "-" "_" name "${name}")
+    cellframe_add_cli_test(help_report_${name} help.cmake "-DWORDS=${words}" "-DEXPECT=--report|FILE.html|self-contained HTML")
+  endforeach()
 endif()
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(TARGET report_gallery AND Python3_Interpreter_FOUND)
