@@ -96,6 +96,13 @@ elseif(CELLFRAME_BUILD_PYTHON)
                        COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/src/python/cellframe.pyi
                                ${CMAKE_CURRENT_BINARY_DIR}/python/cellframe.pyi
                        VERBATIM)
+    # site-packages relative to the prefix, as the interpreter searches it (Debian: lib/python3.X/dist-packages);
+    # set here, before tests/ (the install test reads it) and the install rules
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                      "import sys, sysconfig; v = '%d.%d' % sys.version_info[:2]; d = 'lib/python%s/dist-packages' % v; print(d if any(p.endswith(d) for p in sys.path) else sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}).lstrip('/'))"
+                    OUTPUT_VARIABLE CELLFRAME_PYTHON_SITEARCH OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(CELLFRAME_PYTHON_INSTALL_DIR "${CELLFRAME_PYTHON_SITEARCH}" CACHE STRING
+        "Where cmake --install puts the Python module, relative to the prefix")
     set(CELLFRAME_PYTHON_BUILT ON)
   else()
     set(CELLFRAME_PYTHON_MISSING "pybind11 (Debian pybind11-dev) or the Python development files (python3-dev) were not found: install them and reconfigure")
@@ -133,12 +140,6 @@ if(CELLFRAME_INSTALL)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   if(CELLFRAME_PYTHON_BUILT)
-    # site-packages relative to the prefix, as the interpreter searches it (Debian: lib/python3.X/dist-packages)
-    execute_process(COMMAND ${Python3_EXECUTABLE} -c
-                      "import sys, sysconfig; v = '%d.%d' % sys.version_info[:2]; d = 'lib/python%s/dist-packages' % v; print(d if any(p.endswith(d) for p in sys.path) else sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}).lstrip('/'))"
-                    OUTPUT_VARIABLE CELLFRAME_PYTHON_SITEARCH OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(CELLFRAME_PYTHON_INSTALL_DIR "${CELLFRAME_PYTHON_SITEARCH}" CACHE STRING
-        "Where cmake --install puts the Python module, relative to the prefix")
     install(TARGETS cellframe_python LIBRARY DESTINATION ${CELLFRAME_PYTHON_INSTALL_DIR})
     install(FILES src/python/cellframe.pyi DESTINATION ${CELLFRAME_PYTHON_INSTALL_DIR})
   endif()
