@@ -70,6 +70,10 @@ string(REPLACE "\"d_mm\"" "\"d_nm\"" bad "${calb}")
 file(WRITE ${WORK}/bad.json "${bad}")
 cf_run(r ls transfer ${RT}/prog_a.ls --calibration-a ${RT}/calA.json --calibration-b bad.json ${FRAMES} -o r.ls)
 cf_expect(r RC 2 ERR "bad.json: field 'chain.joints[0].d_mm' is missing")
+cf_run(r ls transfer ${RT}/prog_a.ls ${CALS} ${FRAMES} --report r.html -o r.ls)
+cf_expect(r RC 1 ERR "--report is not available for the robot A -> robot B transfer")
+cf_not_exists(${WORK}/r.html "refused report")
+cf_not_exists(${WORK}/r.ls "refused report")
 # robot B 2 m away: no point can be reached; refused with each point named, nothing written
 cf_run(r ls transfer ${RT}/prog_a.ls ${CALS} ${FRAMES} --base-b-t-base-a 2500,0,0,0,0,0 -o r.ls)
 cf_expect(r RC 2 ERR "Unreachable" "5 points cannot be transferred to robot B, nothing was written" "P[1] GP1"
