@@ -40,6 +40,7 @@
 
 #include "calibration_file.hpp"
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "ls_common.hpp"
 #include "progress.hpp"
@@ -329,6 +330,7 @@ struct PlanOptions {
     std::string ls;
     bool force = false;
     bool json = false;
+    bool csv = false;  ///< --csv: the poses as a table on stdout
 };
 
 /// The program name of `--ls FILE`: its stem in capitals, which must be a FANUC program name.
@@ -411,6 +413,7 @@ json indices_json(const ObservabilityIndices& x) {
 }
 
 void run_plan(const PlanOptions& o) {
+    refuse_csv_with_json(o.csv, o.json);
     const Robot robot = load_robot(o.robot);
     PoseSelectionOptions opt;
     opt.kind = parse_device(o.device);
@@ -476,6 +479,15 @@ void run_plan(const PlanOptions& o) {
         oo.force = o.force;
         (void)write_program(prog, ls_out, oo);
     }
+    if (o.csv) {
+        std::cout << "name,j1,j2,j3,j4,j5,j6\n";
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            std::cout << "C" << (i + 1);
+            for (double v : poses[i]) std::cout << "," << csv_number(v);
+            std::cout << "\n";
+        }
+        return;
+    }
     if (o.json) {
         json j = {{"command", "calibrate plan"},
                   {"robot", utf8(robot.name())},
@@ -535,6 +547,7 @@ struct CalibrateOptions {
     std::size_t min_poses = 30;
     bool force = false;
     bool json = false;
+    bool csv = false;    ///< --csv: the parameters as a table on stdout
     std::string report;  ///< --report FILE.html
 };
 
@@ -568,6 +581,7 @@ std::vector<std::size_t> target_numbers(const CsvFile& csv, const std::string& f
 }
 
 void run_calibrate(const CalibrateOptions& o) {
+    refuse_csv_with_json(o.csv, o.json);
     const Robot robot = load_robot(o.robot);
     std::vector<CsvLayout> layouts;
     const bool any = o.device.empty();
@@ -628,6 +642,16 @@ void run_calibrate(const CalibrateOptions& o) {
     if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.force)) << "\n";
     const std::vector<std::string> names = row_names(csv.rows);
 
+    if (o.csv) {
+        std::cout << "name,unit,nominal,value,sigma,status,reason\n";
+        for (const CalibrationParameter& p : cal.parameters) {
+            std::cout << csv_text(p.name) << "," << (p.angle ? "deg" : "mm") << "," << csv_number(p.nominal) << ","
+                      << csv_number(p.value) << "," << csv_number(p.std_dev) << "," << to_string(p.status) << ","
+                      << csv_text(p.reason) << "\n";
+        }
+        if (!o.out.empty()) std::cerr << "cellframe: written to " << printable(o.out) << "\n";
+        return;
+    }
     if (o.json) {
         json j = {{"command", "calibrate"},      {"input", o.file},          {"robot", utf8(robot.name())},
                   {"device", device_name(kind)}, {"poses", csv.rows.size()}, {"targets", n_targets}};
@@ -793,6 +817,8 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
         ->check(CLI::Range(1, 100000));
     cal->add_flag("--force", co->force, "Replace an existing output file");
     cal->add_flag("--json", co->json, "Print JSON (full double precision)");
+    cal->add_flag("--csv", co->csv,
+                  "Print the parameters as CSV (name,unit,nominal,value,sigma,status,reason; full precision)");
     add_report_option(*cal, co->report);
     cal->footer(
         "Example: cellframe calibrate --robot lrmate200id tracker.csv -o cal.json\n"
@@ -834,6 +860,7 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
         ->type_name("PROG.ls");
     plan->add_flag("--force", po->force, "Replace an existing output file");
     plan->add_flag("--json", po->json, "Print JSON (full double precision)");
+    plan->add_flag("--csv", po->csv, "Print the poses as CSV (name,j1..j6, deg; full precision), the layout of -o");
     plan->footer(
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv\n"
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv --ls CAL_POSES.ls");

@@ -51,7 +51,7 @@ constexpr const char* ut_table_limit =
 struct TransferOptions {
     std::string file, fixture_a, fixture_b, points_a, points_b, base_b_t_base_a, alignment;
     std::string calibration_a, calibration_b;  ///< robot A -> robot B (ls_transfer_robot.cpp)
-    std::string report;  ///< --report FILE.html
+    std::string report;                        ///< --report FILE.html
     std::vector<std::string> uframes_a, tools_a, tools_b;
     bool json = false, brief = false;
     SelectionOptions sel;

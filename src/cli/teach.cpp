@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "report_output.hpp"
 
@@ -54,6 +55,7 @@ Pose row_pose(const CsvRow& r) {
 struct ToolOptions {
     std::string file, method = "points", report;
     bool json = false, force = false;
+    bool csv = false;  ///< --csv: the residual of every touch as a table on stdout
     ToleranceOptions tol;
 };
 
@@ -62,6 +64,7 @@ void run_teach_tool(const ToolOptions& o) {
     if (o.method != "points" && o.method != "three" && !six) {
         throw UsageError("--method " + o.method + " is not a tool method: use points, three, six-xz or six-xy");
     }
+    refuse_csv_with_json(o.csv, o.json);
     const TeachTolerances tol = make_tolerances(o.tol);
     check_report_path(o.report, o.force, {o.file});
     const auto rows = read_csv(o.file, {{CsvKind::Pose, true}}, "teach tool",
@@ -102,6 +105,18 @@ void run_teach_tool(const ToolOptions& o) {
                                                    std::span<const std::string>(names).first(touches.size())),
                          o.force);
         std::cerr << "cellframe: " << printable(written) << "\n";
+    }
+    if (o.csv) {
+        std::cout << "name,rx,ry,rz,residual_mm,deleted_residual_mm,outlier\n";
+        for (std::size_t i = 0; i < fit.touches.size(); ++i) {
+            const TouchResidual& r = fit.touches[i];
+            std::cout << csv_text(rows[i].label.empty() ? "P" + std::to_string(i + 1) : rows[i].label) << ","
+                      << csv_number(r.base_r_mm.x()) << "," << csv_number(r.base_r_mm.y()) << ","
+                      << csv_number(r.base_r_mm.z()) << "," << csv_number(r.residual_mm) << ","
+                      << (r.deleted_residual_mm ? csv_number(*r.deleted_residual_mm) : std::string()) << ","
+                      << (r.outlier ? "yes" : "no") << "\n";
+        }
+        return;
     }
     if (o.json) {
         const json head = {{"command", "teach tool"}, {"method", o.method}, {"input", o.file}};
@@ -324,6 +339,9 @@ void add_teach_commands(CLI::App& app, Action& action) {
             ->type_name("METHOD");
         add_tolerance_options(*s, o->tol, true);
         s->add_flag("--json", o->json, "Print JSON");
+        s->add_flag("--csv", o->csv,
+                    "Print the residual of every touch as CSV (name,rx,ry,rz,residual_mm,deleted_residual_mm,outlier; "
+                    "mm in R, full precision)");
         add_report_option(*s, o->report);
         s->add_flag("--force", o->force, "Replace an existing --report file");
         s->callback([&action, o] { action = [o] { run_teach_tool(*o); }; });

@@ -56,7 +56,7 @@ struct VisionOffsetOptions {
     double score = 100.0;
     std::string ufcal, offset_frame, calibration_flange, flange_vis, reference_snap, found_snap, tool;
     std::string apply;
-    std::string grid;  ///< --calibration: the `vision grid --json` document; finds are then pixels
+    std::string grid;    ///< --calibration: the `vision grid --json` document; finds are then pixels
     std::string report;  ///< --report FILE.html
     bool json = false, brief = false;
     SelectionOptions sel;
