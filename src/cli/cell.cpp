@@ -19,6 +19,7 @@
 
 #include "alignment.hpp"
 #include "common.hpp"
+#include "csv_out.hpp"
 #include "json.hpp"
 #include "report_output.hpp"
 
@@ -29,6 +30,7 @@ namespace {
 struct CellAlignOptions {
     std::string points_a, points_b, report;
     bool json = false, force = false;
+    bool csv = false;  ///< --csv: the residual of every point as a table on stdout
 };
 
 /// "X,Y,Z,W,P,R" with 15 significant digits: the pose as an option value, close enough to the
@@ -65,6 +67,7 @@ Uncertainty uncertainty(const CellAlignment& c) {
 }
 
 void run_cell_align(const CellAlignOptions& o) {
+    refuse_csv_with_json(o.csv, o.json);
     check_report_path(o.report, o.force, {o.points_a, o.points_b});
     const Alignment al = align_from_points(o.points_a, o.points_b, "cell align");
     if (!o.report.empty()) {
@@ -91,6 +94,23 @@ void run_cell_align(const CellAlignOptions& o) {
         std::cerr << "cellframe: " << printable(written) << "\n";
     }
     const std::string option = "--base-b-t-base-a " + xyzwpr_option_text(al.baseB_T_baseA.xyzwpr());
+    if (o.csv) {
+        // one row per point and fit: "direct" (cell B's points fitted to cell A's), else "a" and "b"
+        // (the fixture fitted in each cell)
+        std::cout << "name,fit,residual_mm\n";
+        const auto rows = [](const FrameFit& fit, const std::vector<CsvRow>& r, const char* which) {
+            const auto names = row_names(r);
+            for (std::size_t i = 0; i < fit.residual_mm.size(); ++i)
+                std::cout << csv_text(names[i]) << "," << which << "," << csv_number(fit.residual_mm[i]) << "\n";
+        };
+        if (al.direct) {
+            rows(*al.direct, al.rows_b, "direct");
+        } else {
+            rows(*al.fit_a, al.rows_a, "a");
+            rows(*al.fit_b, al.rows_b, "b");
+        }
+        return;
+    }
     if (o.json) {
         json j = {{"command", "cell align"}, {"points_a", o.points_a}, {"points_b", o.points_b}};
         j = merge(j, alignment_json(al));
@@ -155,6 +175,9 @@ void add_cell_commands(CLI::App& app, Action& action) {
         ->required()
         ->type_name("B.csv");
     s->add_flag("--json", o->json, "Print JSON (full double precision; ls transfer --alignment reads it back)");
+    s->add_flag("--csv", o->csv,
+                "Print the residual of every point as CSV (name,fit,residual_mm; fit: direct, or a and b for the "
+                "fixture fitted in each cell)");
     add_report_option(*s, o->report);
     s->add_flag("--force", o->force, "Replace an existing --report file");
     s->footer(

@@ -2,7 +2,7 @@
 // CSV output of the commands whose result is a table (docs/cli.md, "CSV files"): `ls info --csv`
 // (the points), `ik --csv` (the solutions), `vision grid --csv` (the dots with their residuals),
 // `teach tool --csv` (the touches' residuals), `calibrate --csv` (the parameters), `calibrate plan
-// --csv` (the poses);
+// --csv` (the poses), `cell align --csv` (the points' residuals);
 // `workcell export --csv` and `calibrate plan -o` write their own. Comma-separated, a header line of
 // lower-case names, '.' decimals, numbers in full precision (the shortest decimal that reads back
 // to the same double), the fields that hold text from files quoted when needed and made terminal-safe.

@@ -1,5 +1,5 @@
 # --csv output (docs/cli.md, "CSV output"): ls info (the points), ik (the solutions), teach tool (the
-# touches), calibrate (the parameters), calibrate plan (the poses), vision grid (the
+# touches), calibrate (the parameters), calibrate plan (the poses), cell align (the points), vision grid (the
 # dots with their residuals): the header, one row per item, full-precision numbers that agree with
 # --json, quoted text fields, and --csv with --json refused.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_lib.cmake)
@@ -95,4 +95,16 @@ if(NOT row1 MATCHES "^${name0},")
 endif()
 cf_near("${v_csv}" "${value0}" 0.000000001 "calibrate --csv value of the first parameter vs --json")
 cf_run(r calibrate --robot lrmate200id ${DATA}/calib/tracker.csv --csv --json)
+cf_expect(r RC 1 ERR "give only one of --csv and --json")
+
+# cell align: the residual of every point per fit, agreeing with --json
+cf_run(a cell align --points-a ${DATA}/cell_a_measured.csv --points-b ${DATA}/cell_b_measured.csv --csv)
+cf_expect(a RC 0 EMPTY_ERR OUT "name,fit,residual_mm\nF1,direct,")
+cf_run(aj cell align --points-a ${DATA}/cell_a_measured.csv --points-b ${DATA}/cell_b_measured.csv --json)
+cf_json(r0 "${aj_out}" residuals 0 residual_mm)
+string(REGEX REPLACE "^.*\nF1,direct,([^\n]*)\n.*$" "\\1" v "${a_out}")
+cf_near("${v}" "${r0}" 0.000000000001 "cell align --csv residual of F1 vs --json")
+cf_run(a2 cell align --points-a ${DATA}/cell_a.csv --points-b ${DATA}/cell_b.csv --csv)
+cf_expect(a2 RC 0 OUT "\nF1,a," "\nF1,b,")
+cf_run(r cell align --points-a ${DATA}/cell_a.csv --points-b ${DATA}/cell_b.csv --csv --json)
 cf_expect(r RC 1 ERR "give only one of --csv and --json")
