@@ -6,6 +6,7 @@
 #include <cellframe/kinematics/robots.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -109,6 +110,21 @@ TEST(DhChain, ErrorPaths) {
     small.joints.resize(2);
     const std::vector<double> two{0, 0};
     EXPECT_CELLFRAME_ERROR((void)cf::forward(small, two), ErrorCode::InvalidArgument, {"at least 3 joints"});
+    // link parameters: never a NaN pose, never a silent overflow
+    chain = cf::dh_chain_of(robot);
+    chain.joints[0].a_mm = std::nan("");
+    EXPECT_CELLFRAME_ERROR((void)cf::forward(chain, Joints{}), ErrorCode::NonFinite, {"DH joint 1", "a_mm = NaN"});
+    chain = cf::dh_chain_of(robot);
+    chain.joints[2].d_mm = 2e6;
+    EXPECT_CELLFRAME_ERROR((void)cf::link_frames(chain, Joints{}), ErrorCode::OutOfRange,
+                           {"DH joint 3", "d_mm = 2e+06"});
+    chain = cf::dh_chain_of(robot);
+    chain.joints[4].beta_deg = std::numeric_limits<double>::infinity();
+    EXPECT_CELLFRAME_ERROR((void)cf::forward(chain, Joints{}), ErrorCode::NonFinite, {"DH joint 5", "beta_deg"});
+    chain = cf::dh_chain_of(robot);
+    chain.joints[5].theta_offset_deg = -3e6;
+    EXPECT_CELLFRAME_ERROR((void)cf::forward(chain, Joints{}), ErrorCode::OutOfRange,
+                           {"DH joint 6", "theta_offset_deg"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, KinematicsPreset, ::testing::ValuesIn(cf::testing::presets),

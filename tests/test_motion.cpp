@@ -124,6 +124,15 @@ TEST(JointMove, ErrorPaths) {
     EXPECT_CELLFRAME_ERROR((void)cf::plan_joint_move(lr, a, b, std::nan("")), ErrorCode::NonFinite, {"NaN %"});
     EXPECT_CELLFRAME_ERROR((void)cf::sample(cf::plan_joint_move(lr, a, b, 50), std::numeric_limits<double>::infinity()),
                            ErrorCode::NonFinite, {"time step", "finite"});
+    // a time step that would cut the move into more than max_motion_samples samples: refused
+    // before any memory is taken
+    EXPECT_CELLFRAME_ERROR((void)cf::sample(cf::plan_joint_move(lr, a, b, 50), 1e-9), ErrorCode::ResourceLimit,
+                           {"max_motion_samples", "larger time step"});
+    const cf::Pose target = lr.forward(Joints{10, 10, -10, 0, -60, 0});
+    cf::CartesianMoveOptions tiny;
+    tiny.dt_s = 1e-9;
+    EXPECT_CELLFRAME_ERROR((void)cf::plan_linear_move(lr, Joints{0, 0, 0, 0, -45, 0}, target, tiny),
+                           ErrorCode::ResourceLimit, {"samples, more than 10000000"});
 }
 
 // ---- FINE and CNT ----------------------------------------------------------------------------------

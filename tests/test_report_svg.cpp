@@ -171,6 +171,12 @@ TEST(ReportEscape, EveryMarkupCharacterAndBadByte) {
     EXPECT_EQ(report::escape_xml("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // surrogate
     EXPECT_EQ(report::escape_xml("\xC2\x85"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // C1 control NEL
     EXPECT_EQ(report::escape_xml("\xE2\x82"), "\xEF\xBF\xBD\xEF\xBF\xBD");                  // truncated
+    const std::string three = "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD";
+    EXPECT_EQ(report::escape_xml("A\xE2\x80\xAE"
+                                 "B"),
+              "A" + three + "B");                                   // U+202E right-to-left override
+    EXPECT_EQ(report::escape_xml("\xE2\x81\xA6"), three);           // U+2066 left-to-right isolate
+    EXPECT_EQ(report::escape_xml("\xE2\x80\x94"), "\xE2\x80\x94");  // U+2014 em dash kept
     // random bytes: the result never holds a raw markup character or a control
     std::mt19937_64 rng(7);
     for (int i = 0; i < 2000; ++i) {

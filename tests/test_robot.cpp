@@ -303,6 +303,15 @@ TEST(Singularity, WristExactlyAndNearlySingularStillRoundTrips) {
     EXPECT_CELLFRAME_ERROR(lr.check_singularity({0, 0, 0, 0, 0.5, 0}), ErrorCode::Singular,
                            {"wrist singularity", "J5 is 0.500 deg", "threshold 1"});
     EXPECT_NO_THROW(lr.check_singularity({0, 0, 0, 0, 1.5, 0}));
+    // thresholds that would switch the check off silently are refused
+    cf::SingularityThresholds bad;
+    bad.wrist_deg = std::nan("");
+    EXPECT_CELLFRAME_ERROR(lr.check_singularity({0, 0, 0, 0, 0.5, 0}, bad), ErrorCode::NonFinite,
+                           {"threshold wrist_deg", "NaN"});
+    bad = {};
+    bad.shoulder_mm = -1.0;
+    EXPECT_CELLFRAME_ERROR(lr.check_singularity({0, 0, 0, 0, 0.5, 0}, bad), ErrorCode::InvalidArgument,
+                           {"threshold shoulder_mm is -1", ">= 0"});
 }
 
 TEST(Singularity, InverseWithASeedTakesJ4FromTheSeedAtTheWrist) {

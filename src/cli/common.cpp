@@ -122,9 +122,14 @@ std::string printable(std::string_view text, bool keep_line_breaks) {
         }
         // a code point: a whole UTF-8 sequence, or one ISO-8859-1 byte
         const std::size_t n = valid ? utf8_length(text, i) : 1;
-        const unsigned cp =
-            valid ? (n == 2 ? ((c & 0x1FU) << 6) | (static_cast<unsigned char>(text[i + 1]) & 0x3FU) : 0x100U) : c;
-        if (cp >= 0x80 && cp <= 0x9F) {
+        const auto cont = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]) & 0x3FU; };
+        const unsigned cp = !valid   ? c
+                            : n == 2 ? ((c & 0x1FU) << 6) | cont(1)
+                            : n == 3 ? ((c & 0x0FU) << 12) | (cont(1) << 6) | cont(2)
+                                     : 0x10000U;
+        // C1 controls act on terminals; bidirectional controls (U+202A..U+202E, U+2066..U+2069)
+        // reorder the text shown around them: both escaped
+        if ((cp >= 0x80 && cp <= 0x9F) || (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069)) {
             append_hex(out, "\\u", cp, 4);
         } else if (valid) {
             out.append(text.substr(i, n));

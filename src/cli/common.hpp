@@ -239,7 +239,8 @@ struct CsvFile {
 /// utf8() reads them (German controllers write that), and every control character is shown as an
 /// escape instead of being sent to the terminal: a C0 byte (0x00-0x1F, tab and line breaks
 /// included) or DEL as "\x1B", "\x09", "\x7F", a C1 control (U+0080-U+009F, which some terminals
-/// obey as ESC sequences) as "\u009B". With keep_line_breaks, '\n' stays (a multi-line message).
+/// obey as ESC sequences) as "\u009B", a bidirectional control (U+202A-U+202E, U+2066-U+2069,
+/// which reorder the text shown around them) as "\u202E". With keep_line_breaks, '\n' stays (a multi-line message).
 /// Everything else, a backslash included, is kept as it is: the output is for reading, not parsing.
 [[nodiscard]] std::string printable(std::string_view text, bool keep_line_breaks = false);
 

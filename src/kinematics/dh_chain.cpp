@@ -3,7 +3,9 @@
 #include "cellframe/kinematics/dh_chain.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <utility>
 
 #include "cellframe/core/error.hpp"
 #include "cellframe/detail/rotation.hpp"
@@ -45,6 +47,24 @@ void check_chain(const DhChain& chain, std::span<const double> joints_deg) {
         const int d = chain.joints[i].direction;
         if (d != 1 && d != -1) {
             detail::fail(ErrorCode::InvalidArgument, "DH joint ", i + 1, " has direction ", d, ": it must be +1 or -1");
+        }
+        const DhJoint& j = chain.joints[i];
+        const std::pair<const char*, double> lengths[] = {{"a_mm", j.a_mm}, {"d_mm", j.d_mm}};
+        const std::pair<const char*, double> angles[] = {
+            {"alpha_deg", j.alpha_deg}, {"theta_offset_deg", j.theta_offset_deg}, {"beta_deg", j.beta_deg}};
+        for (const auto& [name, v] : lengths) {
+            if (!detail::plausible_length(v)) {
+                detail::fail(std::isfinite(v) ? ErrorCode::OutOfRange : ErrorCode::NonFinite, "DH joint ", i + 1,
+                             " has ", name, " = ", v,
+                             ": a link length must be finite and within ±1e6 mm (tol::max_length_mm)");
+            }
+        }
+        for (const auto& [name, v] : angles) {
+            if (!detail::plausible_angle(v)) {
+                detail::fail(std::isfinite(v) ? ErrorCode::OutOfRange : ErrorCode::NonFinite, "DH joint ", i + 1,
+                             " has ", name, " = ", v,
+                             ": an angle must be finite and within ±1e6 deg (tol::max_angle_deg)");
+            }
         }
     }
 }

@@ -33,6 +33,17 @@ void require_time_step(double dt_s) {
     }
 }
 
+/// ceil(duration / dt) − tolerance, refused (ResourceLimit) above max_motion_samples.
+std::size_t sample_count(double duration_s, double dt_s) {
+    const double n = std::ceil(duration_s / dt_s - 1e-9);
+    if (!(n <= static_cast<double>(max_motion_samples))) {
+        detail::fail(ErrorCode::ResourceLimit, "a move of ", duration_s, " s sampled every ", dt_s, " s gives ", n,
+                     " samples, more than ", max_motion_samples,
+                     " (max_motion_samples): use a larger time step (FANUC interpolates every 0.008 s)");
+    }
+    return static_cast<std::size_t>(std::max(n, 0.0));
+}
+
 void check_move_options(const CartesianMoveOptions& o) {
     if (!(o.speed_mm_s > 0.0) || !std::isfinite(o.speed_mm_s)) {
         detail::fail(positive_code(o.speed_mm_s), "the TCP speed is ", o.speed_mm_s,
@@ -79,7 +90,7 @@ CartesianMove run_cartesian(const Robot& robot, const Joints& start_deg, double 
     out.duration_s = prof.duration_s;
     const Config start_config = robot.config_of(start_deg);
     Joints prev = start_deg;
-    const auto n = static_cast<std::size_t>(std::ceil(prof.duration_s / o.dt_s - 1e-9));
+    const std::size_t n = sample_count(prof.duration_s, o.dt_s);
     for (std::size_t k = 0; k <= n; ++k) {
         const double t = k == n ? prof.duration_s : static_cast<double>(k) * o.dt_s;
         const double s = prof.position(t);
@@ -187,7 +198,7 @@ std::vector<JointSample> sample(const JointMove& move, double dt_s) {
     require_time_step(dt_s);
     std::vector<JointSample> out;
     const double T = move.duration_s();
-    const auto n = static_cast<std::size_t>(std::ceil(T / dt_s - 1e-9));
+    const std::size_t n = sample_count(T, dt_s);
     out.reserve(n + 1);
     for (std::size_t k = 0; k < n; ++k) out.push_back(move.at(static_cast<double>(k) * dt_s));
     out.push_back(move.at(T));

@@ -262,6 +262,15 @@ SingularityDistances Robot::singularity_distances(const Joints& q_deg) const {
 }
 
 void Robot::check_singularity(const Joints& q_deg, const SingularityThresholds& t) const {
+    const std::pair<const char*, double> limits[] = {
+        {"wrist_deg", t.wrist_deg}, {"shoulder_mm", t.shoulder_mm}, {"elbow_deg", t.elbow_deg}};
+    for (const auto& [name, v] : limits) {
+        if (!(v >= 0.0) || !std::isfinite(v)) {
+            detail::fail(std::isfinite(v) ? ErrorCode::InvalidArgument : ErrorCode::NonFinite,
+                         "the singularity threshold ", name, " is ", v,
+                         ": it must be a finite number >= 0 (0 switches that check off)");
+        }
+    }
     const SingularityDistances d = singularity_distances(q_deg);
     if (d.wrist_deg < t.wrist_deg) {
         detail::fail(ErrorCode::Singular, "wrist singularity: J5 is ", format_number(d.wrist_deg),

@@ -281,7 +281,8 @@ void bind_core_kinematics(py::module_& m) {
             "ParseError or ResourceLimit (over 1 MiB) name the file.")
         .def(
             "to_json", [](const Robot& r) { return robot_to_json(r.model()); },
-            "The model file text of this robot: Robot.from_json(r.to_json()) gives the same robot exactly.")
+            "The model file text of this robot: Robot.from_json(r.to_json()) gives the same robot (exactly, but "
+            "base_T_foot, stored as X,Y,Z,W,P,R: within ~1e-13).")
         .def_property_readonly("model", &Robot::model)
         .def_property_readonly("name", &Robot::name)
         .def(

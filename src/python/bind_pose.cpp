@@ -37,7 +37,8 @@ Xyzwpr xyzwpr_of(const py::handle& obj, const char* what) {
 /// out[i] = R·p[i] + t for n points (x, y, z rows), refusing non-finite input and coordinates
 /// beyond ±tol::max_length_mm (1 km, the library's plausibility limit: Error(OutOfRange)), checked
 /// in the same pass — one comparison per value, false for NaN too — so that no output can
-/// overflow to infinity or NaN (|R·p + t| ≤ √3·1e6 + 1e6 mm).
+/// overflow to infinity or NaN (|R·p + t| ≤ √3·1e6 + 1e6 mm). With out == nullptr only the check
+/// runs (before writing into an `out` that may be the input).
 void transform_rows(const Pose& T, const double* in, double* out, py::ssize_t n, bool translate, const char* what) {
     const Eigen::Matrix3d& R = T.rotation();
     const Eigen::Vector3d t = translate ? T.translation() : Eigen::Vector3d::Zero();
@@ -45,7 +46,11 @@ void transform_rows(const Pose& T, const double* in, double* out, py::ssize_t n,
                  r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2), t0 = t(0), t1 = t(1), t2 = t(2);
     constexpr double limit = tol::max_length_mm;
     bool plausible = true;
-    for (py::ssize_t i = 0; i < n; ++i) {
+    if (out == nullptr) {  // only the check
+        for (py::ssize_t i = 0; i < 3 * n; ++i) plausible &= std::abs(in[i]) <= limit;
+        n = plausible ? 0 : n;
+    }
+    for (py::ssize_t i = 0; out != nullptr && i < n; ++i) {
         const double x = in[3 * i], y = in[3 * i + 1], z = in[3 * i + 2];
         plausible &= (std::abs(x) <= limit) & (std::abs(y) <= limit) & (std::abs(z) <= limit);
         out[3 * i] = r00 * x + r01 * y + r02 * z + t0;
@@ -312,7 +317,17 @@ void bind_pose(py::module_& m) {
           "Angle of the relative rotation between two poses, degrees in [0, 180] (accurate for small angles).");
     m.def("interpolate", &interpolate, py::arg("a"), py::arg("b"), py::arg("s"),
           "Translation linearly, rotation by slerp along the shortest arc; s = 0 gives a, s = 1 gives b.");
-    m.def("wrap_deg", &wrap_deg, py::arg("deg"), "Wraps an angle in degrees into (-180, 180].");
+    m.def(
+        "wrap_deg",
+        [](double deg) {
+            if (!detail::plausible_angle(deg)) {
+                throw Error(std::isfinite(deg) ? ErrorCode::OutOfRange : ErrorCode::NonFinite,
+                            "wrap_deg: the angle is " + format_number(deg, 3) +
+                                " deg: it must be finite and within ±1e6 deg (tol::max_angle_deg)");
+            }
+            return wrap_deg(deg);
+        },
+        py::arg("deg"), "Wraps an angle in degrees into (-180, 180]; NonFinite / OutOfRange beyond ±1e6 deg.");
     m.def("format_number", &format_number, py::arg("value"), py::arg("decimals") = 3,
           "The library's number formatter: fixed notation with `decimals` decimals, never '-0.000'.");
     m.def(
@@ -344,9 +359,21 @@ void bind_pose(py::module_& m) {
                                                          std::string(py::str(o.dtype())) + "' shape " + shape_text(o));
             }
             double* dst = static_cast<double*>(o.mutable_data());
+            const double* src = s.array.data();
+            const std::size_t n3 = 3 * static_cast<std::size_t>(s.count);
+            // out may be the input itself, but not a shifted view of it: each row would read a row
+            // already written
+            if (dst != src && dst < src + n3 && src < dst + n3) {
+                throw Error(ErrorCode::InvalidArgument,
+                            "out: overlaps the input points without being the same array; give a separate array or "
+                            "the input itself");
+            }
             {
                 py::gil_scoped_release release;
-                transform_rows(T, s.array.data(), dst, s.count, true, "points");
+                // every row checked before the first is written: a refused input leaves `out` (which
+                // may be the input) as it was
+                transform_rows(T, src, nullptr, s.count, true, "points");
+                transform_rows(T, src, dst, s.count, true, "points");
             }
             return out;
         },

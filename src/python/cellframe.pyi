@@ -309,7 +309,7 @@ class Robot:
     def from_file(path: PathLike) -> Robot:
         """A robot from a model file (FILE.json)."""
     def to_json(self) -> str:
-        """The model file text of this robot (exact round trip)."""
+        """The model file text of this robot (read back exactly, but base_T_foot within ~1e-13)."""
     @property
     def model(self) -> RobotModel: ...
     @property

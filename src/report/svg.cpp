@@ -191,6 +191,9 @@ std::string escape_xml(std::string_view text) {
             ok = cp >= min_cp && cp <= 0x10FFFFu && !(cp >= 0xD800u && cp <= 0xDFFFu);
             // C1 controls are invisible and may act on a terminal: replaced as C0
             ok = ok && !(cp >= 0x80u && cp <= 0x9Fu);
+            // bidirectional controls (U+202A..U+202E embeddings and overrides, U+2066..U+2069
+            // isolates) reorder the text around them: a name could show as another
+            ok = ok && !(cp >= 0x202Au && cp <= 0x202Eu) && !(cp >= 0x2066u && cp <= 0x2069u);
         }
         if (ok) {
             out.append(text.substr(i, len));

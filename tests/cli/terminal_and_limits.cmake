@@ -113,3 +113,17 @@ cf_run(r teach frame ${DATA}/uf_three.csv --min-move -1)
 cf_expect(r RC 1 EMPTY_OUT ERR "--min-move: -1 mm: it must not be negative" NOT_ERR "1797693")
 cf_run(r teach frame ${DATA}/uf_three.csv --min-move 1e6)
 cf_expect(r RC 2 EMPTY_OUT ERR "cellframe: error (")  # at the limit: accepted, then no direction point moves 1 km
+
+# bidirectional controls (valid UTF-8, U+202E right-to-left override) are escaped as C1 controls
+# are: a name cannot show as another
+string(ASCII 226 128 174 rlo)
+file(READ ${DATA}/pick_place.ls text)
+string(REPLACE "P[3:\"pick\"]" "P[3:\"pi${rlo}kc\"]" text "${text}")
+file(WRITE ${WORK}/bidi.ls "${text}")
+cf_run(r ls info ${WORK}/bidi.ls)
+cf_expect(r RC 0 EMPTY_ERR)
+expect_in(r out "P[3:\"pi\\u202Ekc\"]")
+string(FIND "${r_out}" "${rlo}" pos)
+if(NOT pos EQUAL -1)
+  cf_fail(r "stdout holds a raw U+202E")
+endif()

@@ -96,8 +96,14 @@ struct JointMove {
     }
 };
 
+/// The most samples a move is cut into (sample, plan_linear_move): 10,000,000 — about 22 hours at
+/// the controller's 8 ms; a smaller time step over a longer move is refused (ResourceLimit)
+/// instead of exhausting the memory.
+inline constexpr std::size_t max_motion_samples = 10'000'000;
+
 /// Samples of a joint move every dt_s seconds, including t = 0 and the end. Throws
-/// Error(InvalidArgument) for dt_s ≤ 0 or non-finite.
+/// Error(InvalidArgument) for dt_s ≤ 0 or non-finite, Error(ResourceLimit) for more than
+/// max_motion_samples samples.
 [[nodiscard]] std::vector<JointSample> sample(const JointMove& move, double dt_s);
 
 /// Plans "J P[n] speed% FINE" (Table 1): the synchronised LSPB joint move from start to end. Joint i

@@ -30,9 +30,10 @@ inline constexpr std::array<std::string_view, 8> okabe_ito = {"#000000", "#E69F0
 [[nodiscard]] std::string_view series_colour(std::size_t i) noexcept;
 
 /// `text` with & < > " ' replaced by their character references, C0 control characters other
-/// than tab and line feed and DEL replaced by U+FFFD, and bytes that are not valid UTF-8 replaced
-/// by U+FFFD (each), so that any text read from a file may go into an HTML or SVG document as
-/// text or as an attribute value. Never throws (but std::bad_alloc).
+/// than tab and line feed, DEL, C1 controls and the bidirectional controls (U+202A..U+202E,
+/// U+2066..U+2069: they reorder the text shown around them) replaced by U+FFFD (one per byte), and
+/// bytes that are not valid UTF-8 replaced by U+FFFD (each), so that any text read from a file may go into an HTML or
+/// SVG document as text or as an attribute value. Never throws (but std::bad_alloc).
 [[nodiscard]] std::string escape_xml(std::string_view text);
 
 /// An axis: its label and unit, shown as "label (unit)", and optionally fixed limits (otherwise
