@@ -14,6 +14,7 @@ void bind_apps(py::module_& m) {
     bind_apps_cell(m);
     bind_apps_workcell(m);
     bind_apps_calibration(m);
+    bind_apps_report(m);
 }
 
 }  // namespace cellframe::python

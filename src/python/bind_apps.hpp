@@ -23,5 +23,7 @@ void bind_apps_workcell(pybind11::module_& m);
 /// Calibration, pose planning, compensation, calibrated frames, robot transfer
 /// (src/python/bind_apps_calibration.cpp).
 void bind_apps_calibration(pybind11::module_& m);
+/// cellframe.report: the HTML reports (src/python/bind_apps_report.cpp).
+void bind_apps_report(pybind11::module_& m);
 
 }  // namespace cellframe::python

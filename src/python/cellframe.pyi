@@ -1819,3 +1819,37 @@ def vision_offset(vis_T_obj_ref: Pose, find: FindResult) -> Pose:
 
 def vision_pose(measurement: Vision2d, z_mm: float = ..., w_deg: float = ..., p_deg: float = ...) -> Pose:
     """vis_T_obj from a 2D measurement plus what a 2D camera cannot see (z mm, tilt w, p deg): Pose.from_xyzwpr(x, y, z, w, p, roll). Raises NonFinite, OutOfRange."""
+
+# ---- report/ (the submodule cellframe.report, written as a namespace class for editors) ----------
+
+class report:
+    """Submodule cellframe.report: self-contained HTML reports (docs/reports.md), as text."""
+
+    @staticmethod
+    def program_edit_report(edited: fanuc.Program, report: fanuc.EditReport, title: str = "",
+                            facts: Optional[Sequence[Tuple[str, str]]] = None, uframe: Optional[int] = None,
+                            edit: str = "", offset: Optional[Pose] = None, max_drawn_points: int = 4000) -> str: ...
+    @staticmethod
+    def tool_teach_report(touches: ArrayLike, fit: ToolFit, tolerances: TeachTolerances = ..., title: str = "",
+                          facts: Optional[Sequence[Tuple[str, str]]] = None,
+                          names: Optional[Sequence[str]] = None) -> str: ...
+    @staticmethod
+    def frame_teach_report(points: ArrayLike, fit: UserFrameFit, title: str = "",
+                           facts: Optional[Sequence[Tuple[str, str]]] = None,
+                           names: Optional[Sequence[str]] = None) -> str: ...
+    @staticmethod
+    def frame_fit_report(frame_points: ArrayLike, measured: ArrayLike, fit: FrameFit,
+                         options: FitFrameOptions = ..., title: str = "",
+                         facts: Optional[Sequence[Tuple[str, str]]] = None,
+                         names: Optional[Sequence[str]] = None) -> str: ...
+    @staticmethod
+    def calibration_report(calibration: Calibration, title: str = "",
+                           facts: Optional[Sequence[Tuple[str, str]]] = None,
+                           pose_names: Optional[Sequence[str]] = None) -> str: ...
+    @staticmethod
+    def alignment_report(baseB_T_baseA: Pose, fits: Sequence[tuple] = ..., warnings: Sequence[Warning] = ...,
+                         title: str = "", facts: Optional[Sequence[Tuple[str, str]]] = None) -> str: ...
+    @staticmethod
+    def offset_report(offset: Pose, applies_in: str, frames: Sequence[Tuple[str, Pose]] = ...,
+                      fits: Sequence[tuple] = ..., warnings: Sequence[Warning] = ..., title: str = "",
+                      facts: Optional[Sequence[Tuple[str, str]]] = None) -> str: ...

@@ -36,7 +36,7 @@ def test_every_public_name_has_a_stub_and_every_stub_exists():
 def test_the_fanuc_and_robots_submodules_match():
     tree = stub_tree()
     classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
-    for sub in ("fanuc", "robots"):
+    for sub in ("fanuc", "robots", "report"):
         stub = names(classes[sub].body)
         public = {n for n in dir(getattr(cf, sub)) if not n.startswith("__")}
         assert public - stub == set(), f"missing in cellframe.pyi class {sub}"
