@@ -124,7 +124,8 @@ void bind_apps_report(py::module_& m) {
             const std::vector<std::string> n = names_of(pose_names);
             return report::calibration_report(cal, info_of(title, facts), n);
         },
-        py::arg("calibration"), py::arg("title") = "", py::arg("facts") = py::none(), py::arg("pose_names") = py::none(),
+        py::arg("calibration"), py::arg("title") = "", py::arg("facts") = py::none(),
+        py::arg("pose_names") = py::none(),
         "The report of a calibration: error per pose before and after (sorted bars), histograms, the parameters "
         "with σ (unidentifiable and not excited flagged), the correlation heat map, the observability indices.");
     r.def(
