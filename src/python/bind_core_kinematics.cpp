@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -28,6 +29,20 @@
 namespace cellframe::python {
 
 namespace {
+
+/// A finite number for an argument of a function that would return NaN for it (a time, an angle,
+/// a tolerance): NonFinite naming the argument, OutOfRange beyond `limit`.
+double finite_arg(double v, const char* what, double limit = 1e6) {
+    if (!std::isfinite(v)) {
+        throw Error(ErrorCode::NonFinite,
+                    std::string(what) + " is " + (std::isnan(v) ? "NaN" : "infinite") + ": it must be a finite number");
+    }
+    if (std::abs(v) > limit) {
+        throw Error(ErrorCode::OutOfRange, std::string(what) + " is " + format_number(v, 3) + ": it must lie within ±" +
+                                               format_number(limit, 0));
+    }
+    return v;
+}
 
 /// An N×4×4 array (or one 4×4) of rigid matrices as poses, each checked (the error names the row).
 std::vector<Pose> poses_of(const py::handle& obj, const char* what, bool& single) {
@@ -372,7 +387,9 @@ void bind_core_kinematics(py::module_& m) {
         .def(
             "joints_from_model_rad",
             [](const Robot& r, const py::handle& th) {
-                return to_numpy(r.joints_from_model_rad(vector_n<6>(th, "theta", "model angles in radians")));
+                const auto theta = vector_n<6>(th, "theta", "model angles in radians");
+                for (double v : theta) (void)finite_arg(v, "theta (rad)", 1e4);
+                return to_numpy(r.joints_from_model_rad(theta));
             },
             py::arg("theta"), "Controller joints (deg) of OPW model angles θ (rad).")
         .def("__repr__", [](const Robot& r) { return "Robot('" + r.name() + "')"; });
@@ -463,9 +480,13 @@ void bind_core_kinematics(py::module_& m) {
         .def_readonly("blend_s", &LspbProfile::blend_s)
         .def_readonly("peak_rate", &LspbProfile::peak_rate)
         .def_readonly("accel", &LspbProfile::accel)
-        .def("position", &LspbProfile::position, py::arg("t"))
-        .def("velocity", &LspbProfile::velocity, py::arg("t"))
-        .def("acceleration", &LspbProfile::acceleration, py::arg("t"));
+        .def(
+            "position", [](const LspbProfile& p, double t) { return p.position(finite_arg(t, "t (s)")); }, py::arg("t"))
+        .def(
+            "velocity", [](const LspbProfile& p, double t) { return p.velocity(finite_arg(t, "t (s)")); }, py::arg("t"))
+        .def(
+            "acceleration", [](const LspbProfile& p, double t) { return p.acceleration(finite_arg(t, "t (s)")); },
+            py::arg("t"));
     py::class_<JointSample>(m, "JointSample", "A sample of a joint trajectory: t, joints, velocities, accelerations.")
         .def_readonly("t_s", &JointSample::t_s)
         .def_property_readonly("q_deg", [](const JointSample& s) { return to_numpy(s.q_deg); })
@@ -476,7 +497,9 @@ void bind_core_kinematics(py::module_& m) {
         .def_property_readonly("end_deg", [](const JointMove& j) { return to_numpy(j.end_deg); })
         .def_readonly("profile", &JointMove::profile)
         .def_property_readonly("duration_s", &JointMove::duration_s)
-        .def("at", &JointMove::at, py::arg("t"), "The state at time t (clamped to the move).")
+        .def(
+            "at", [](const JointMove& mv, double t) { return mv.at(finite_arg(t, "t (s)")); }, py::arg("t"),
+            "The state at time t (clamped to the move); NonFinite for NaN or infinity.")
         .def(
             "sample", [](const JointMove& j, double dt) { return sample(j, dt); }, py::arg("dt_s"),
             "Samples every dt_s seconds, including t = 0 and the end.");
@@ -499,7 +522,8 @@ void bind_core_kinematics(py::module_& m) {
         .def_readonly("moves", &JointPath::moves)
         .def_readonly("start_times_s", &JointPath::start_times_s)
         .def_property_readonly("duration_s", &JointPath::duration_s)
-        .def("at", &JointPath::at, py::arg("t"));
+        .def(
+            "at", [](const JointPath& p, double t) { return p.at(finite_arg(t, "t (s)")); }, py::arg("t"));
     m.def(
         "plan_joint_path",
         [](const Robot& r, const py::handle& start, const std::vector<JointSegment>& segs) {
@@ -590,10 +614,15 @@ void bind_core_kinematics(py::module_& m) {
         .def_readonly("angle_via", &CircleArc::angle_via)
         .def_readonly("angle_end", &CircleArc::angle_end)
         .def(
-            "point", [](const CircleArc& c, double a) { return to_numpy(c.point(a)); }, py::arg("angle"));
+            "point", [](const CircleArc& c, double a) { return to_numpy(c.point(finite_arg(a, "angle (rad)"))); },
+            py::arg("angle"));
     m.def(
         "circle_through",
         [](const py::handle& p0, const py::handle& p1, const py::handle& p2, double min_d) {
+            if (!(finite_arg(min_d, "min_distance_mm") >= 0.0)) {
+                throw Error(ErrorCode::InvalidArgument,
+                            "min_distance_mm is " + format_number(min_d, 6) + ": it must be >= 0");
+            }
             return circle_through(vector3(p0, "p0"), vector3(p1, "p1"), vector3(p2, "p2"), min_d);
         },
         py::arg("p0"), py::arg("p1"), py::arg("p2"), py::arg("min_distance_mm") = 1e-3,

@@ -49,7 +49,26 @@ py::str text_of(const std::string& bytes) {
     return py::reinterpret_steal<py::str>(s);
 }
 
+std::vector<NumberRange> numbers_of_unchecked(const py::handle& obj);
+
+/// `numbers=` of PointSelection: a point number, a text "1-20,25", or a sequence of numbers,
+/// (first, last) pairs, NumberRange and texts. Anything else (a float, None, a number beyond an
+/// int, a pair of texts) is InvalidArgument naming what is accepted, never a bare cast error.
 std::vector<NumberRange> numbers_of(const py::handle& obj) {
+    try {
+        return numbers_of_unchecked(obj);
+    } catch (const py::cast_error&) {
+    } catch (const py::type_error&) {
+    } catch (const py::error_already_set& e) {
+        if (!e.matches(PyExc_TypeError) && !e.matches(PyExc_OverflowError)) throw;
+    }
+    throw Error(ErrorCode::InvalidArgument,
+                "numbers: expected a point number (an int within 1..2147483647), a text such as '1-20,25', or a "
+                "list of those and (first, last) pairs; found " +
+                    std::string(py::str(py::repr(obj))).substr(0, 80));
+}
+
+std::vector<NumberRange> numbers_of_unchecked(const py::handle& obj) {
     if (obj.is_none()) return {};
     if (py::isinstance<py::str>(obj)) return parse_point_numbers(obj.cast<std::string>());
     if (py::isinstance<py::int_>(obj)) {

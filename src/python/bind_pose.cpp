@@ -328,8 +328,17 @@ void bind_pose(py::module_& m) {
             return wrap_deg(deg);
         },
         py::arg("deg"), "Wraps an angle in degrees into (-180, 180]; NonFinite / OutOfRange beyond ±1e6 deg.");
-    m.def("format_number", &format_number, py::arg("value"), py::arg("decimals") = 3,
-          "The library's number formatter: fixed notation with `decimals` decimals, never '-0.000'.");
+    m.def(
+        "format_number",
+        [](double value, int decimals) {
+            if (decimals < 0 || decimals > 17) {
+                throw Error(ErrorCode::InvalidArgument,
+                            "format_number: decimals is " + std::to_string(decimals) + ": it must lie within 0..17");
+            }
+            return format_number(value, decimals);
+        },
+        py::arg("value"), py::arg("decimals") = 3,
+        "The library's number formatter: fixed notation with `decimals` decimals, never '-0.000'.");
     m.def(
         "format_xyzwpr",
         [](const py::handle& v, int decimals) {

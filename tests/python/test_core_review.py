@@ -66,3 +66,23 @@ def test_a_tiny_time_step_is_a_resource_limit():
     start = [0, 0, 0, 0, -45, 0]
     end = robot.forward([10, 10, -10, 0, -60, 0])
     assert code_of(cf.plan_linear_move, robot, start, end, cf.CartesianMoveOptions(dt_s=1e-9)) == "ResourceLimit"
+
+
+def test_times_angles_and_options_that_would_give_nan_are_refused():
+    robot = cf.Robot.preset("lrmate200id")
+    nan = float("nan")
+    assert code_of(cf.LspbProfile.plan(1, 1).position, nan) == "NonFinite"
+    move = cf.plan_joint_move(robot, [0, 0, 0, 0, -45, 0], [10, 0, 0, 0, -45, 0], 50)
+    assert code_of(move.at, nan) == "NonFinite"
+    assert code_of(move.at, float("inf")) == "NonFinite"
+    arc = cf.circle_through([0, 0, 0], [1, 1, 0], [2, 0, 0])
+    assert code_of(arc.point, nan) == "NonFinite"
+    assert code_of(cf.circle_through, [0, 0, 0], [1, 1, 0], [2, 0, 0], nan) == "NonFinite"
+    assert code_of(cf.circle_through, [0, 0, 0], [1, 1, 0], [2, 0, 0], -1.0) == "InvalidArgument"
+    assert code_of(robot.joints_from_model_rad, [1e308] * 6) == "OutOfRange"
+    assert code_of(cf.format_number, 1.5, -1) == "InvalidArgument"
+
+
+@pytest.mark.parametrize("numbers", [10**12, [("a", "b")], [None], 1.5])
+def test_point_numbers_of_the_wrong_kind_are_a_cellframe_error(numbers):
+    assert code_of(cf.fanuc.PointSelection, numbers=numbers) == "InvalidArgument"
