@@ -17,57 +17,9 @@ import json, math, os, random
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "calib")
 rng = random.Random(2007)
 
-def rx(a):
-    c, s = math.cos(a), math.sin(a); return [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]
-def ry(a):
-    c, s = math.cos(a), math.sin(a); return [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]
-def rz(a):
-    c, s = math.cos(a), math.sin(a); return [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]
-def tr(x, y, z): return [[1,0,0,x],[0,1,0,y],[0,0,1,z],[0,0,0,1]]
-def mul(A, B): return [[sum(A[i][k]*B[k][j] for k in range(4)) for j in range(4)] for i in range(4)]
-def apply(T, p): return [sum(T[i][k]*p[k] for k in range(3)) + T[i][3] for i in range(3)]
-rad = math.radians
+from sim_lrmate import NOMINAL as nominal, apply, fk, mul, perturb, rad, rx, ry, rz, to_xyzwpr, tr, xyzwpr  # noqa: F401
 
-def xyzwpr(x, y, z, w, p, r):  # FANUC: R = Rz(r) Ry(p) Rx(w)
-    return mul(tr(x, y, z), mul(rz(rad(r)), mul(ry(rad(p)), rx(rad(w)))))
-
-def to_xyzwpr(T):
-    p = math.degrees(math.asin(-T[2][0]))
-    w = math.degrees(math.atan2(T[2][1], T[2][2]))
-    r = math.degrees(math.atan2(T[1][0], T[0][0]))
-    return [T[0][3], T[1][3], T[2][3], w, p, r]
-
-# LR Mate 200iD (kinematics/robots.cpp): OPW a1 50, a2 -35, b 0, c1 330, c2 330, c3 335, c4 80.
-# Its modified-DH chain (kinematics/dh_chain.hpp): rows (alpha, a, theta offset, d), FANUC
-# mapping offsets (0,0,90,0,0,180) and signs (1,1,-1,-1,-1,-1), J2/J3 coupled, base 330 below J2.
-a1, a2, b, c1, c2, c3, c4 = 50.0, -35.0, 0.0, 330.0, 330.0, 335.0, 80.0
-rows = [(0, 0, 0, c1), (-90, a1, -90, b), (0, c2, 90, 0), (90, a2, 0, c3), (-90, 0, 0, 0), (90, 0, 0, c4)]
-offset = [0, 0, 90, 0, 0, 180]
-sign = [1, 1, -1, -1, -1, -1]
-nominal = [dict(alpha=al, a=a, theta=th + offset[i], d=d, beta=0.0, dir=sign[i]) for i, (al, a, th, d) in enumerate(rows)]
-
-def fk(chain, q):
-    T = tr(0, 0, -c1)
-    for i, j in enumerate(chain):
-        u = q[i] + (q[1] if i == 2 else 0.0)
-        th = rad(j["dir"] * u + j["theta"])
-        T = mul(T, mul(rx(rad(j["alpha"])), mul(tr(j["a"], 0, 0), mul(ry(rad(j["beta"])), mul(rz(th), tr(0, 0, j["d"]))))))
-    return T
-
-u = lambda a: rng.uniform(-a, a)
-truth = []
-for i, j in enumerate(nominal):
-    t = dict(j)
-    parallel = i >= 1 and abs(math.sin(rad(j["alpha"]))) < 1e-9
-    t["a"] += u(1.0); t["alpha"] += u(0.1); t["theta"] += u(0.1)
-    if parallel: t["beta"] += u(0.1)
-    else: t["d"] += u(1.0)
-    # what no device on the flange can see is zero in the truth: J1's four parameters (they move
-    # the base frame R, which the calibration defines) and J6's d and theta (they move the flange
-    # frame along and about its z, absorbed by the target)
-    if i == 0: t = dict(j)
-    if i == 5: t["d"], t["theta"] = j["d"], j["theta"]
-    truth.append(t)
+truth = perturb(lambda a: rng.uniform(-a, a))
 
 device_T_base = xyzwpr(2400.0, -350.0, 150.0, 2.0, -1.5, 160.0)
 flange_p_target = [18.0, -12.0, 95.0]
