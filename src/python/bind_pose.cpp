@@ -320,7 +320,7 @@ void bind_pose(py::module_& m) {
     m.def(
         "wrap_deg",
         [](double deg) {
-            if (!detail::plausible_angle(deg)) {
+            if (!(std::abs(deg) <= tol::max_angle_deg)) {  // false for NaN too
                 throw Error(std::isfinite(deg) ? ErrorCode::OutOfRange : ErrorCode::NonFinite,
                             "wrap_deg: the angle is " + format_number(deg, 3) +
                                 " deg: it must be finite and within ±1e6 deg (tol::max_angle_deg)");
