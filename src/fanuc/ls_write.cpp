@@ -3,6 +3,7 @@
 // target, temporary file with the target's mode and owner, fsync, rename or link without replace,
 // fsync of the directory; docs/cli.md "Write protocol") and the /POS number format.
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -724,8 +725,11 @@ WriteResult write_atomically(const std::string& text, const std::filesystem::pat
                      "': ", std::strerror(open_errno), "; check that the directory exists and is writable");
     }
     int err = 0;
+    // in pieces of 1 MiB: one write(2) of a whole 22 MB program took 0.15-0.3 s of kernel time on
+    // the machine of docs/performance.md, pieces of 1 MiB or less 0.01 s (the same bytes)
+    constexpr std::size_t write_piece = std::size_t{1} << 20;
     for (std::size_t done = 0; done < text.size() && err == 0;) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        const ssize_t n = ::write(fd, text.data() + done, std::min(write_piece, text.size() - done));
         if (n < 0) {
             if (errno != EINTR) err = errno;
         } else {
