@@ -184,6 +184,9 @@ void bind_core_ls(py::module_& parent) {
         .def_readwrite("config", &PositionGroup::config)
         .def_readonly("has_config", &PositionGroup::has_config)
         .def_readonly("config_text", &PositionGroup::config_text, "the CONFIG text as found")
+        .def_readonly("config_parsed", &PositionGroup::config_parsed,
+                      "False when config_text is not a CONFIG cellframe reads (e.g. a 4-axis robot's 'N, 0'): "
+                      "config is then the default and edits keep the text as found")
         .def_readwrite("xyzwpr", &PositionGroup::xyzwpr, "Cartesian: X Y Z mm, W P R deg (uf_T_tool, Eq. 11)")
         .def_property(
             "joints", [](const PositionGroup& g) { return axis_values(g.joints); },
@@ -207,7 +210,8 @@ void bind_core_ls(py::module_& parent) {
             s += "UF " + (g.uframe ? std::to_string(*g.uframe) : std::string("F")) + ", UT " +
                  (g.utool ? std::to_string(*g.utool) : std::string("F")) + ", ";
             if (g.representation == Representation::Cartesian)
-                return s + format_xyzwpr(g.xyzwpr) + ", '" + g.config.to_string() + "')";
+                return s + format_xyzwpr(g.xyzwpr) + ", '" + (g.config_parsed ? g.config.to_string() : g.config_text) +
+                       "')";
             for (std::size_t i = 0; i < g.joints.size(); ++i)
                 s += (i ? " " : "") + std::string("J") + std::to_string(i + 1) + " " + format_number(g.joints[i].value);
             return s + ")";

@@ -456,6 +456,7 @@ class fanuc:
         config: Config
         has_config: bool
         config_text: str
+        config_parsed: bool
         xyzwpr: Xyzwpr
         joints: List[float]
         extended_axes: List[float]

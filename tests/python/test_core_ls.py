@@ -164,6 +164,23 @@ def test_edit_a_group_directly(ls_dir):
     assert fanuc.parse_ls(text).position(3).group(1).xyzwpr.x == pytest.approx(v.x, abs=1e-3)
 
 
+def test_unreadable_config_text_is_shown_and_kept_as_found():
+    # a 4-axis robot's shorter CONFIG: not interpreted, shown and written as found
+    text = ("/PROG  SCARA\n/MN\n   1:L P[1] 100mm/sec FINE    ;\n/POS\nP[1]{\n   GP1:\n"
+            "\tUF : 1, UT : 1,\t\tCONFIG : 'N, 0',\n"
+            "\tX =   100.000  mm,\tY =   200.000  mm,\tZ =   300.000  mm,\n"
+            "\tW =     0.000 deg,\tP =     0.000 deg,\tR =    90.000 deg\n};\n/END\n")
+    prog = fanuc.parse_ls(text, "scara.ls")
+    g = prog.position(1).group(1)
+    assert g.config_parsed is False
+    assert g.config_text == "N, 0"
+    assert "'N, 0'" in repr(g)
+    assert fanuc.to_ls_text(prog) == text
+    ok = fanuc.parse_ls(text.replace("'N, 0'", "'N U T, 0, 0, 0'"))
+    assert ok.position(1).group(1).config_parsed is True
+    assert "'N U T, 0, 0, 0'" in repr(ok.position(1).group(1))
+
+
 def test_joint_program_and_representation(ls_dir):
     prog = fanuc.read_ls(ls_dir / "crlf_joint.ls")
     joints = [p for p in prog.positions for g in p.groups if g.representation == fanuc.Representation.Joint]
