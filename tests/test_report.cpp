@@ -144,6 +144,10 @@ TEST(ReportProgramEdit, PointsLandOnTheirPixelsAndEveryChangeIsListed) {
     const Eigen::Vector2d s0 = centre(side, "P[1] after"), s1 = centre(side, "P[2] after");
     const double sscale = (s1.x() - s0.x()) / (p1.x() - p0.x());
     EXPECT_NEAR(s1.y() - s0.y(), -sscale * (p1.z() - p0.z()), 0.02);
+    // the summary counts positions and position groups, each by its name
+    EXPECT_NE(html.find("The program has 33 positions; the edit considered 33 position groups (one per point and "
+                        "motion group GPk): 30 moved"),
+              std::string::npos);
     // the points that did not move, and why
     const std::string why = element(html, "not-moved", "table");
     EXPECT_NE(why.find("Joint"), std::string::npos);

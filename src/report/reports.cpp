@@ -321,9 +321,14 @@ std::string program_edit_report(const fanuc::Program& edited, const fanuc::EditR
         doc.facts(f);
     }
     doc.section("Summary");
-    doc.paragraph(std::to_string(report.entries.size()) + " groups of " + std::to_string(edited.positions.size()) +
-                  " positions: " + std::to_string(moved) + " moved (largest move " + mm(max_move) + "), " +
-                  std::to_string(report.entries.size() - moved) + " did not.");
+    // a position has one group per motion group (GP1..GP5): count both, so that a two-group program reads right
+    const auto plural = [](std::size_t n, const char* one, const char* many) {
+        return std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    doc.paragraph("The program has " + plural(edited.positions.size(), "position", "positions") + "; the edit " +
+                  "considered " + plural(report.entries.size(), "position group", "position groups") +
+                  " (one per point and motion group GPk): " + std::to_string(moved) + " moved (largest move " +
+                  mm(max_move) + "), " + std::to_string(report.entries.size() - moved) + " did not.");
     {
         Table t;
         t.caption = "Points that did not move, and why";
