@@ -14,6 +14,8 @@ trap 'rm -rf "$work"' EXIT
 "$cf" calibrate plan --robot lrmate200id --count 40 -o "$work/poses.csv" --ls "$work/CAL_POSES.ls" | tail -4
 # 2. identify the robot from the tracker positions measured at such poses
 "$cf" calibrate --robot lrmate200id "$data/tracker.csv" -o "$work/cal.json"
+# 2b. check it at 20 poses that were not measured for the fit: the honest accuracy figure
+"$cf" calibrate --robot lrmate200id "$data/tracker.csv" --validate "$data/validation.csv" | sed -n 5,7p
 # 3. compensate an offline program: its Cartesian points become what the controller needs
 "$cf" ls compensate "$data/program.ls" --robot lrmate200id --calibration "$work/cal.json" -o "$work/PROG_C.LS"
 # 4. three targets on the end effector (a column "target"), and a program taught with a tool UT 1:

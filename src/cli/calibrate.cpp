@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -547,8 +548,9 @@ struct CalibrateOptions {
     std::size_t min_poses = 30;
     bool force = false;
     bool json = false;
-    bool csv = false;    ///< --csv: the parameters as a table on stdout
-    std::string report;  ///< --report FILE.html
+    bool csv = false;      ///< --csv: the parameters as a table on stdout
+    std::string report;    ///< --report FILE.html
+    std::string validate;  ///< --validate FILE.csv: measurements at poses not used in the fit
 };
 
 /// The targets of a file with a target column (0-based; empty for a file without one): each an
@@ -580,6 +582,68 @@ std::vector<std::size_t> target_numbers(const CsvFile& csv, const std::string& f
     return out;
 }
 
+/// The measurements of --validate, read as the calibration reads its own (same kind, targets that
+/// were calibrated) before the fit, so that a missing or malformed file is refused at once.
+struct ValidationData {
+    std::vector<std::string> names;
+    std::vector<PointMeasurement> points;  ///< tracker
+    std::vector<CableMeasurement> cables;  ///< cable
+};
+
+ValidationData read_validation(const CalibrateOptions& o, MeasurementKind kind, std::size_t n_targets,
+                               const std::vector<CsvLayout>& layouts, const std::string& help) {
+    const CsvFile csv = read_csv(o.validate, layouts, "calibrate --validate", help);
+    const bool point_kind = csv.kind == CsvKind::JointsPoint || csv.kind == CsvKind::JointsTargetPoint;
+    if (point_kind != (kind == MeasurementKind::Position)) {
+        fail(ErrorCode::InvalidArgument, "--validate ", o.validate, " holds ",
+             point_kind ? "measured positions" : "cable lengths", " but ", o.file, " holds ",
+             point_kind ? "cable lengths" : "measured positions",
+             ": validate with measurements of the device the calibration was made with");
+    }
+    const bool with_target = csv.kind == CsvKind::JointsTargetPoint || csv.kind == CsvKind::JointsTargetLength;
+    const std::size_t first_value = with_target ? 7 : 6;
+    ValidationData v;
+    v.names = row_names(csv.rows);
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const auto& r = csv.rows[i].values;
+        std::size_t target = 0;
+        if (with_target) {
+            const double t = r[6];
+            if (!(t >= 1 && t <= static_cast<double>(n_targets)) || t != std::floor(t)) {
+                fail(ErrorCode::InvalidArgument, o.validate, ":", csv.rows[i].line, ": ", printable(v.names[i]),
+                     " has target ", t, " but the calibration has ", n_targets, n_targets == 1 ? " target" : " targets",
+                     " (1", n_targets > 1 ? message(" to ", n_targets) : std::string(),
+                     "): validate the targets that were calibrated");
+            }
+            target = static_cast<std::size_t>(t) - 1;
+        }
+        Joints q{};
+        for (std::size_t k = 0; k < 6; ++k) q[k] = r[k];
+        if (point_kind) {
+            v.points.push_back({q, Eigen::Vector3d(r[first_value], r[first_value + 1], r[first_value + 2]), target});
+        } else {
+            v.cables.push_back({q, r[first_value], target});
+        }
+    }
+    return v;
+}
+
+/// The validation poses' errors with the nominal model (its fitted frames) and the identified one.
+report::ValidationSet evaluate_validation(const Calibration& cal, const ValidationData& v) {
+    report::ValidationSet out;
+    out.names = v.names;
+    if (!v.points.empty()) {
+        out.before = evaluate(cal, v.points, ModelChoice::Nominal);
+        out.after = evaluate(cal, v.points, ModelChoice::Identified);
+    } else {
+        out.before = evaluate(cal, v.cables, ModelChoice::Nominal);
+        out.after = evaluate(cal, v.cables, ModelChoice::Identified);
+    }
+    return out;
+}
+
+json stats_json(const AccuracyStats& s) { return {{"mean_mm", s.mean_mm}, {"rms_mm", s.rms_mm}, {"max_mm", s.max_mm}}; }
+
 void run_calibrate(const CalibrateOptions& o) {
     refuse_csv_with_json(o.csv, o.json);
     const Robot robot = load_robot(o.robot);
@@ -601,13 +665,20 @@ void run_calibrate(const CalibrateOptions& o) {
             throw UsageError(message("-o ", o.out, " exists: give --force to replace it, or another name"));
         }
     }
-    check_report_path(o.report, o.force, {o.file, o.out});
+    check_report_path(o.report, o.force, {o.file, o.out, o.validate});
+    if (!o.validate.empty() && !o.out.empty() && std::filesystem::path(o.validate) == std::filesystem::path(o.out)) {
+        throw UsageError(message("--validate ", o.validate,
+                                 " is also -o: the calibration file would replace the "
+                                 "validation measurements; give -o another name"));
+    }
     const CsvFile csv = read_csv(o.file, layouts, "calibrate", help);
     const bool point_kind = csv.kind == CsvKind::JointsPoint || csv.kind == CsvKind::JointsTargetPoint;
     const MeasurementKind kind = point_kind ? MeasurementKind::Position : MeasurementKind::CableLength;
     const std::vector<std::size_t> targets = target_numbers(csv, o.file);
     const std::size_t n_targets = targets.empty() ? 1 : *std::max_element(targets.begin(), targets.end()) + 1;
     const std::size_t first_value = targets.empty() ? 6 : 7;  // mx or length
+    std::optional<ValidationData> validation_data;
+    if (!o.validate.empty()) validation_data = read_validation(o, kind, n_targets, layouts, help);
     CalibrationOptions opt;
     opt.min_poses = o.min_poses;
     Progress progress;
@@ -634,10 +705,12 @@ void run_calibrate(const CalibrateOptions& o) {
         cal = calibrate(robot, data, opt);
     }
     progress.done();
+    std::optional<report::ValidationSet> validation;
+    if (validation_data) validation = evaluate_validation(cal, *validation_data);
     const json file_json = calibration_json(cal);
-    const std::string html =
-        o.report.empty() ? std::string()
-                         : report::calibration_report(cal, report_info("calibrate", o.file), row_names(csv.rows));
+    const std::string html = o.report.empty() ? std::string()
+                                              : report::calibration_report(cal, report_info("calibrate", o.file),
+                                                                           row_names(csv.rows), validation);
     if (!o.out.empty()) write_text_file(o.out, file_json.dump(2) + "\n", o.force, "-o");
     if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.force)) << "\n";
     const std::vector<std::string> names = row_names(csv.rows);
@@ -655,9 +728,7 @@ void run_calibrate(const CalibrateOptions& o) {
     if (o.json) {
         json j = {{"command", "calibrate"},      {"input", o.file},          {"robot", utf8(robot.name())},
                   {"device", device_name(kind)}, {"poses", csv.rows.size()}, {"targets", n_targets}};
-        j["before"] = {{"mean_mm", cal.nominal.stats.mean_mm},
-                       {"rms_mm", cal.nominal.stats.rms_mm},
-                       {"max_mm", cal.nominal.stats.max_mm}};
+        j["before"] = stats_json(cal.nominal.stats);
         j["after"] = {{"mean_mm", cal.mean_mm}, {"rms_mm", cal.rms_mm}, {"max_mm", cal.max_mm}};
         j["sigma_mm"] = cal.sigma_mm;
         j["iterations"] = cal.iterations;
@@ -670,6 +741,21 @@ void run_calibrate(const CalibrateOptions& o) {
         j["warnings"] = to_json(cal.warnings);
         j["calibration"] = file_json;
         j["output"] = o.out.empty() ? json(nullptr) : json(o.out);
+        if (validation) {
+            json errors = json::array();
+            for (std::size_t i = 0; i < validation->names.size(); ++i) {
+                errors.push_back({{"name", utf8(validation->names[i])},
+                                  {"before_mm", validation->before->error_mm[i]},
+                                  {"after_mm", validation->after.error_mm[i]}});
+            }
+            j["validation"] = {{"input", o.validate},
+                               {"poses", validation->names.size()},
+                               {"before", stats_json(*validation->before)},
+                               {"after", stats_json(validation->after)},
+                               {"errors", errors}};
+        } else {
+            j["validation"] = nullptr;
+        }
         print_json(j);
         return;
     }
@@ -682,6 +768,15 @@ void run_calibrate(const CalibrateOptions& o) {
               << num_w(cal.nominal.stats.rms_mm, 8) << " " << num_w(cal.nominal.stats.max_mm, 8) << "\n";
     std::cout << "    after (identified model)              " << num_w(cal.mean_mm, 8) << " " << num_w(cal.rms_mm, 8)
               << " " << num_w(cal.max_mm, 8) << "\n";
+    if (validation) {
+        const std::size_t m = validation->names.size();
+        std::cout << "  accuracy at " << m << " validation " << (m == 1 ? "pose" : "poses") << " ("
+                  << printable(o.validate) << ", not used in the fit; mm)\n";
+        std::cout << "    before (nominal model, fitted frames) " << num_w(validation->before->mean_mm, 8) << " "
+                  << num_w(validation->before->rms_mm, 8) << " " << num_w(validation->before->max_mm, 8) << "\n";
+        std::cout << "    after (identified model)              " << num_w(validation->after.mean_mm, 8) << " "
+                  << num_w(validation->after.rms_mm, 8) << " " << num_w(validation->after.max_mm, 8) << "\n";
+    }
     std::cout << "  noise estimate " << format_number(cal.sigma_mm, 4) << " mm per coordinate, " << cal.iterations
               << " iterations, condition number "
               << format_number(cal.observability.o2 > 0 ? 1.0 / cal.observability.o2 : 0.0, 1) << "\n";
@@ -819,9 +914,14 @@ void add_calibrate_commands(CLI::App& app, Action& action) {
     cal->add_flag("--json", co->json, "Print JSON (full double precision)");
     cal->add_flag("--csv", co->csv,
                   "Print the parameters as CSV (name,unit,nominal,value,sigma,status,reason; full precision)");
+    cal->add_option("--validate", co->validate,
+                    "CSV of measurements at poses NOT used in the fit, in a layout of the measurements: prints the "
+                    "accuracy there before and after (the honest figure; also in --json and --report)")
+        ->type_name("VALIDATION.csv");
     add_report_option(*cal, co->report);
     cal->footer(
         "Example: cellframe calibrate --robot lrmate200id tracker.csv -o cal.json\n"
+        "Example: cellframe calibrate --robot lrmate200id tracker.csv --validate check.csv   (20 other poses)\n"
         "Example: cellframe calibrate --robot lrmate200id tracker3.csv -o cal.json   (header "
         "name,j1,...,j6,target,mx,my,mz)\n"
         "Example: cellframe calibrate plan --robot lrmate200id --count 40 -o poses.csv");

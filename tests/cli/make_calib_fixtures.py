@@ -9,7 +9,8 @@ a DynaCal cable from a fixed point reads lengths with 0.01 mm of noise. Written 
 tests/cli/data/calib/: tracker.csv, cable.csv, too_few.csv, truth.json (the true parameters, by the
 names the calibration reports), program.ls (Cartesian points that the TRUE robot reaches at the
 joints listed in truth.json "program_joints"); and for three targets measured at each pose
-tracker3.csv (with a target column), program_tool.ls (points of a tool UT 1) and truth3.json.
+tracker3.csv (with a target column), program_tool.ls (points of a tool UT 1) and truth3.json; and
+validation poses not used by any calibration: validation.csv (tracker), validation_cable.csv (cable).
 Run: python3 tests/cli/make_calib_fixtures.py
 """
 import json, math, os, random
@@ -35,14 +36,14 @@ def poses(n):
 
 def f6(v): return "%.6f" % v
 
-def write_tracker(name, qs):
+def write_tracker(name, qs, prefix="M"):
     with open(os.path.join(OUT, name), "w") as f:
         f.write("# simulated tracker measurements (tests/cli/make_calib_fixtures.py): joints deg, target in the tracker frame mm\n")
         f.write("name,j1,j2,j3,j4,j5,j6,mx,my,mz\n")
         for k, q in enumerate(qs):
             m = apply(device_T_base, apply(fk(truth, q), flange_p_target))
             m = [x + rng.gauss(0, noise) for x in m]
-            f.write(",".join(["M%d" % (k + 1)] + [f6(x) for x in q] + [f6(x) for x in m]) + "\n")
+            f.write(",".join([prefix + str(k + 1)] + [f6(x) for x in q] + [f6(x) for x in m]) + "\n")
 
 qs = poses(50)
 write_tracker("tracker.csv", qs)
@@ -121,3 +122,16 @@ with open(os.path.join(OUT, "cable3.csv"), "w") as f:
         p = apply(fk(truth, q), targets3[t])
         L = math.dist(p, anchor) + length_offset + rng.gauss(0, noise)
         f.write(",".join(["L%d" % (k + 1)] + [f6(x) for x in q] + [str(t + 1), f6(L)]) + "\n")
+# ---- validation poses (`calibrate --validate`; after the files above, its own generator): the same
+# true robot, tracker and reflector at 20 poses not used by any calibration (validation.csv), and
+# the same cable at 15 (validation_cable.csv)
+rng = random.Random(1512)
+write_tracker("validation.csv", poses(20), "V")
+with open(os.path.join(OUT, "validation_cable.csv"), "w") as f:
+    f.write("# simulated DynaCal cable lengths at validation poses (tests/cli/make_calib_fixtures.py): joints deg, "
+            "length mm\n")
+    f.write("name,j1,j2,j3,j4,j5,j6,length\n")
+    for k, q in enumerate(poses(15)):
+        p = apply(fk(truth, q), flange_p_target)
+        L = math.dist(p, anchor) + length_offset + rng.gauss(0, noise)
+        f.write(",".join(["V%d" % (k + 1)] + [f6(x) for x in q] + [f6(L)]) + "\n")
