@@ -225,6 +225,26 @@ TEST(Kinematics, SolveNearestFollowsTheSeedAcrossTurns) {
     EXPECT_NEAR(s2.joints_deg[5], 100, 1e-9);
 }
 
+TEST(Kinematics, J3WiderThan360DegreesHasATwinThatOnlyTheSeedResolves) {
+    // the LR Mate's J3 spans -140.43..280 deg and CONFIG has no J3 turn: J3 = 250 and -110 are the
+    // same pose with the same CONFIG (docs/kinematics.md, section 4)
+    const cf::Robot lr = cf::robots::fanuc_lrmate_200id();
+    const Joints q{10, 20, 250, 30, -40, 50};
+    Joints twin = q;
+    twin[2] = 250 - 360;
+    ASSERT_TRUE(lr.within_limits(q));
+    ASSERT_TRUE(lr.within_limits(twin));
+    const cf::Pose T = lr.forward(q);
+    EXPECT_LT((lr.forward(twin).matrix() - T.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(lr.config_of(q), lr.config_of(twin));
+    // solve: the twin inside the window centred on the range (-110.2..249.8)
+    const Joints s = lr.solve(T, lr.config_of(q));
+    EXPECT_NEAR(s[2], -110, 1e-9);
+    // solve_nearest keeps the seed's J3, either way
+    EXPECT_NEAR(lr.solve_nearest(T, q).joints_deg[2], 250, 1e-9);
+    EXPECT_NEAR(lr.solve_nearest(T, twin).joints_deg[2], -110, 1e-9);
+}
+
 TEST(Kinematics, SolveNearestErrorPaths) {
     const cf::Robot lr = cf::robots::fanuc_lrmate_200id();
     EXPECT_CELLFRAME_ERROR((void)lr.solve_nearest(cf::Pose::from_xyzwpr({0, 0, 1500, 0, 0, 0}), Joints{}),
