@@ -219,10 +219,27 @@ void bind_core(py::module_& m) {
         .def_readwrite("config", &CartesianPoint::config)
         .def_readwrite("extended_axes", &CartesianPoint::extended_axes)
         .def_readwrite("comment", &CartesianPoint::comment)
-        .def("__repr__", [](const CartesianPoint& p) {
-            return "CartesianPoint(" + format_xyzwpr(p.uf_T_tool.xyzwpr()) + ", UF " + std::to_string(p.uframe) +
-                   ", UT " + std::to_string(p.utool) + ", '" + p.config.to_string() + "')";
-        });
+        .def("__repr__",
+             [](const CartesianPoint& p) {
+                 return "CartesianPoint(" + format_xyzwpr(p.uf_T_tool.xyzwpr()) + ", UF " + std::to_string(p.uframe) +
+                        ", UT " + std::to_string(p.utool) + ", '" + p.config.to_string() + "')";
+             })
+        .def(py::pickle(
+            [](const CartesianPoint& p) {
+                return py::make_tuple(p.uf_T_tool, p.uframe, p.utool, p.config, p.extended_axes, p.comment);
+            },
+            [](const py::tuple& t) {
+                if (t.size() != 6) throw Error(ErrorCode::SizeMismatch, "CartesianPoint: pickled state is not 6 items");
+                CartesianPoint p;
+                p.uf_T_tool = t[0].cast<Pose>();
+                p.uframe = t[1].cast<int>();
+                p.utool = t[2].cast<int>();
+                p.config = t[3].cast<Config>();
+                p.extended_axes = t[4].cast<std::vector<double>>();
+                p.comment = t[5].cast<std::string>();
+                validate(p);
+                return p;
+            }));
 
     py::class_<JointPoint>(m, "JointPoint",
                            "A joint point: J1..Jn as the controller shows them (deg rotary, mm linear), extended axes "
@@ -239,11 +256,23 @@ void bind_core(py::module_& m) {
         .def_readwrite("joints", &JointPoint::joints)
         .def_readwrite("extended_axes", &JointPoint::extended_axes)
         .def_readwrite("comment", &JointPoint::comment)
-        .def("__repr__", [](const JointPoint& p) {
-            std::string s = "JointPoint([";
-            for (std::size_t i = 0; i < p.joints.size(); ++i) s += (i ? ", " : "") + format_number(p.joints[i], 3);
-            return s + "])";
-        });
+        .def("__repr__",
+             [](const JointPoint& p) {
+                 std::string s = "JointPoint([";
+                 for (std::size_t i = 0; i < p.joints.size(); ++i) s += (i ? ", " : "") + format_number(p.joints[i], 3);
+                 return s + "])";
+             })
+        .def(py::pickle([](const JointPoint& p) { return py::make_tuple(p.joints, p.extended_axes, p.comment); },
+                        [](const py::tuple& t) {
+                            if (t.size() != 3)
+                                throw Error(ErrorCode::SizeMismatch, "JointPoint: pickled state is not 3 items");
+                            JointPoint p;
+                            p.joints = t[0].cast<std::vector<double>>();
+                            p.extended_axes = t[1].cast<std::vector<double>>();
+                            p.comment = t[2].cast<std::string>();
+                            validate(p);
+                            return p;
+                        }));
     m.def("validate", py::overload_cast<const JointPoint&>(&validate), py::arg("point"),
           "Checks a joint point: 1..9 joints, finite, within ±1e6. Raises InvalidArgument, NonFinite, OutOfRange.");
     m.def("validate", py::overload_cast<const CartesianPoint&>(&validate), py::arg("point"),
@@ -272,7 +301,20 @@ void bind_core(py::module_& m) {
         .def_property_readonly("extended_axes", &PositionRegister::extended_axes)
         .def_property_readonly("joints", &PositionRegister::joints, "The joint value (WrongKind for a Cartesian one).")
         .def("read_in", &PositionRegister::read_in, py::arg("active_uframe"), py::arg("active_utool"),
-             "The Cartesian register read as a robot point in the active frames (chapter §2.2).");
+             "The Cartesian register read as a robot point in the active frames (chapter §2.2).")
+        .def(py::pickle(
+            [](const PositionRegister& r) {
+                if (r.is_cartesian()) return py::make_tuple(true, r.pose(), r.config(), r.extended_axes());
+                return py::make_tuple(false, r.joints());
+            },
+            [](const py::tuple& t) {
+                if (t.size() == 4 && t[0].cast<bool>()) {
+                    return PositionRegister::cartesian(t[1].cast<Pose>(), t[2].cast<Config>(),
+                                                       t[3].cast<std::vector<double>>());
+                }
+                if (t.size() == 2 && !t[0].cast<bool>()) return PositionRegister::joint(t[1].cast<JointPoint>());
+                throw Error(ErrorCode::SizeMismatch, "PositionRegister: pickled state is not a register's");
+            }));
 
     py::class_<FrameTable>(m, "FrameTable",
                            "The controller's frame table: UFRAME[1..9] (base_T_uf) and UTOOL[1..10] (flange_T_tool). "
@@ -297,6 +339,25 @@ void bind_core(py::module_& m) {
              py::arg("flange_T_tool"), "UTOOL[k] = flange_T_tool, k in 1..10.")
         .def("set_utool", py::overload_cast<int, const PositionRegister&>(&FrameTable::set_utool), py::arg("k"),
              py::arg("pr"), "UTOOL[k] = PR[x].")
+        .def(py::pickle(
+            [](const FrameTable& t) {
+                py::list uf;
+                py::list ut;
+                for (int i = 1; i <= max_uframe; ++i) uf.append(t.uframe(i));
+                for (int k = 1; k <= max_utool; ++k) ut.append(t.utool(k));
+                return py::make_tuple(uf, ut);
+            },
+            [](const py::tuple& s) {
+                if (s.size() != 2) throw Error(ErrorCode::SizeMismatch, "FrameTable: pickled state is not 2 lists");
+                const auto uf = s[0].cast<std::vector<Pose>>();
+                const auto ut = s[1].cast<std::vector<Pose>>();
+                if (uf.size() != max_uframe || ut.size() != max_utool)
+                    throw Error(ErrorCode::SizeMismatch, "FrameTable: pickled state has the wrong number of frames");
+                FrameTable t;
+                for (int i = 1; i <= max_uframe; ++i) t.set_uframe(i, uf[static_cast<std::size_t>(i - 1)]);
+                for (int k = 1; k <= max_utool; ++k) t.set_utool(k, ut[static_cast<std::size_t>(k - 1)]);
+                return t;
+            }))
         .def("__copy__", [](const FrameTable& t) { return t; })
         .def("__deepcopy__", [](const FrameTable& t, const py::object&) { return t; })
         .def("__repr__", [](const FrameTable& t) {

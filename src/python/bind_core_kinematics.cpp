@@ -298,6 +298,8 @@ void bind_core_kinematics(py::module_& m) {
             "to_json", [](const Robot& r) { return robot_to_json(r.model()); },
             "The model file text of this robot: Robot.from_json(r.to_json()) gives the same robot (exactly, but "
             "base_T_foot, stored as X,Y,Z,W,P,R: within ~1e-13).")
+        .def(py::pickle([](const Robot& r) { return robot_to_json(r.model()); },
+                        [](const std::string& text) { return robot_from_json(text, "<pickled Robot>"); }))
         .def_property_readonly("model", &Robot::model)
         .def_property_readonly("name", &Robot::name)
         .def(

@@ -320,6 +320,12 @@ void bind_core_ls(py::module_& parent) {
         .def("to_ls_text", [](const Program& p) { return text_of(to_ls_text(p)); })
         .def(
             "copy", [](const Program& p) { return p; }, "An independent copy.")
+        .def(py::pickle([](const Program& p) { return py::make_tuple(py::bytes(to_ls_text(p)), p.source_name); },
+                        [](const py::tuple& t) {
+                            if (t.size() != 2)
+                                throw Error(ErrorCode::SizeMismatch, "Program: pickled state is not 2 items");
+                            return parse_ls(t[0].cast<std::string>(), t[1].cast<std::string>());
+                        }))
         .def("__copy__", [](const Program& p) { return p; })
         .def("__deepcopy__", [](const Program& p, const py::object&) { return p; })
         .def("__repr__", [](const Program& p) {
