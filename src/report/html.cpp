@@ -24,7 +24,7 @@ dl.facts dt{font-weight:600}dl.facts dd{margin:0;font-family:ui-monospace,"DejaV
 .warnings h3{margin:.2em 0;font-size:1em;color:#8a3c00}.warnings li{margin:.2em 0}
 figure{margin:.6em 0;display:inline-block;vertical-align:top}figcaption{font-size:.9em;color:#444;max-width:600px}
 .row{display:flex;flex-wrap:wrap;gap:16px}.row>figure{max-width:calc(50% - 8px);min-width:320px}svg.plot{max-width:100%;height:auto;border:1px solid #e0e0e0}
-table.data{border-collapse:collapse;font-size:.9em;margin:.6em 0}
+.scroll,.long-table{overflow-x:auto;max-width:100%}table.data{border-collapse:collapse;font-size:.9em;margin:.6em 0}
 table.data caption{text-align:left;font-weight:600;padding:4px 0}
 table.data th,table.data td{border:1px solid #ccc;padding:2px 6px}table.data th{background:#f0f0f0}
 table.data td.num{text-align:right;font-variant-numeric:tabular-nums;font-family:ui-monospace,"DejaVu Sans Mono",monospace}
@@ -115,7 +115,8 @@ std::string render_html(const Table& t) {
         if (!t.id.empty()) out += " id=\"" + escape_xml(t.id) + "\"";
         out += "><table class=\"data long\" style=\"width:" + std::to_string(total) + "ch\">" + cols;
     } else {
-        out += "<table class=\"data\"";
+        // in a box of its own that scrolls sideways when the table is wider than the window
+        out += "<div class=\"scroll\"><table class=\"data\"";
         if (!t.id.empty()) out += " id=\"" + escape_xml(t.id) + "\"";
         out += ">";
     }
@@ -143,7 +144,7 @@ std::string render_html(const Table& t) {
         if (long_table && (i + 1) % chunk_rows == 0 && i + 1 < t.rows.size())
             out += "</tbody></table></div>\n" + chunk_open;
     }
-    out += long_table ? "</tbody></table></div></div>\n" : "</tbody></table>\n";
+    out += long_table ? "</tbody></table></div></div>\n" : "</tbody></table></div>\n";
     return out;
 }
 

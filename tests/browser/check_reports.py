@@ -88,6 +88,28 @@ def chromium_args(exe, profile):
             "--enable-logging=stderr", "--v=0"]
 
 
+NARROW_PX = 480  # a phone held upright, or a narrow browser window
+
+
+def page_overflow_px(exe, profile, page, tmp, env):
+    """How far the page is wider than a NARROW_PX window (px; 0 when it fits): a copy of the page
+    with a probe script (the page itself has none) that writes the document's scroll width minus
+    the window's width into the DOM that Chromium dumps. A wide table must scroll inside its own
+    box, never widen the page."""
+    probe = pathlib.Path(tmp) / f"probe-{page.name}"
+    text = page.read_text(encoding="utf-8")
+    script = ("<script>document.body.setAttribute('data-overflow',"
+              "String(document.documentElement.scrollWidth-document.documentElement.clientWidth))</script>")
+    probe.write_text(text.replace("</body>", script + "</body>"), encoding="utf-8")
+    r = run(chromium_args(exe, profile) + [f"--window-size={NARROW_PX},900", "--virtual-time-budget=5000",
+                                           "--dump-dom", probe.resolve().as_uri()], env)
+    dom = r.stdout.decode("utf-8", "replace")
+    at = dom.find('data-overflow="')
+    if r.returncode != 0 or at < 0:
+        return None
+    return int(dom[at + len('data-overflow="'):dom.index('"', at + len('data-overflow="'))])
+
+
 def run(cmd, env):
     return subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=TIMEOUT_S, check=False)
 
@@ -165,6 +187,15 @@ def main():
                 problems.append(f"no screenshot {shot} (or not a PNG of some size)")
             elif args.docs:
                 shutil.copy(shot, pathlib.Path(args.docs) / f"report_{name}.png")
+            try:
+                over = page_overflow_px(exe, pathlib.Path(tmp) / "profile", page, tmp, env)
+                if over is None:
+                    problems.append("the narrow-window probe gave no width")
+                elif over > 0:
+                    problems.append(f"the page is {over} px wider than a {NARROW_PX} px window: something does not "
+                                    "wrap or scroll in its own box")
+            except subprocess.TimeoutExpired:
+                problems.append(f"the narrow-window probe did not finish within {TIMEOUT_S} s")
             if problems:
                 failures.extend(f"{name}: {p}" for p in problems)
             else:
