@@ -149,17 +149,21 @@ IkBatch inverse_batch(const Robot& robot, const py::handle& poses) {
     std::memset(w, 0, sizeof(bool) * static_cast<std::size_t>(n * 8));
     b.configs.resize(T.size());
     {
-        py::gil_scoped_release release;  // the loop touches no Python object (configs is a C++ vector)
-        for_rows(n, false, "poses", [&](py::ssize_t i) {
-            const IkSolutions sols = robot.inverse(T[static_cast<std::size_t>(i)]);
-            c[i] = static_cast<std::int64_t>(sols.size());
-            for (std::size_t k = 0; k < sols.size(); ++k) {
-                std::memcpy(j + 48 * i + 6 * static_cast<py::ssize_t>(k), sols[k].joints_deg.data(),
+        py::gil_scoped_release release;  // touches no Python object (configs is a C++ vector)
+        // Robot::inverse_batch: solution k of pose i is exactly inverse(pose i)[k] (issue 17)
+        IkBatchResult res;
+        robot.inverse_batch(T, res);
+        for (py::ssize_t i = 0; i < n; ++i) {
+            const auto ui = static_cast<std::size_t>(i);
+            c[i] = static_cast<std::int64_t>(res.count[ui]);
+            for (std::size_t k = 0; k < res.count[ui]; ++k) {
+                const std::size_t slot = IkBatchResult::slots * ui + k;
+                std::memcpy(j + 48 * i + 6 * static_cast<py::ssize_t>(k), res.joints_deg.data() + 6 * slot,
                             sizeof(double) * 6);
-                w[8 * i + static_cast<py::ssize_t>(k)] = sols[k].within_limits;
-                b.configs[static_cast<std::size_t>(i)].push_back(sols[k].config);
+                w[8 * i + static_cast<py::ssize_t>(k)] = res.within_limits[slot] != 0;
+                b.configs[ui].push_back(res.config[slot]);
             }
-        });
+        }
     }
     return b;
 }

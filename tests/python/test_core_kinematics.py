@@ -63,7 +63,7 @@ def test_vectorised_fk_and_ik_match_single_calls(name, rng):
     batch = robot.inverse_batch(M)
     assert batch.joints.shape == (100, 8, 6) and batch.count.shape == (100,) and len(batch) == 100
     assert np.all(np.isfinite(batch.joints))
-    for i in range(0, 100, 17):
+    for i in range(100):  # the batch (Robot::inverse_batch) is exactly inverse() pose by pose
         sols = robot.inverse(cf.Pose(M[i]))
         assert batch.count[i] == len(sols)
         for k, s in enumerate(sols):
