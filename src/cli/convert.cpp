@@ -230,6 +230,7 @@ void run_convert(const ConvertOptions& o) {
 
     if (o.json) {
         json j;
+        j["command"] = "convert";
         j["from"] = from.name;
         j["input"] = values;
         j["inverted"] = o.invert;
