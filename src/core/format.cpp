@@ -22,34 +22,11 @@ namespace detail {
 std::to_chars_result to_chars_fixed(char* first, char* last, double value, int decimals) noexcept {
     // the longest fast-path result: a sign, 19 digits (below 2^63), the point and 3 decimals
     constexpr std::ptrdiff_t longest = 24;
-    if (decimals < 0 || decimals > 3 || !std::isfinite(value) || last - first < longest) {
+    std::uint64_t n = 0;  // round(|value| · 10^decimals), ties to even
+    if (last - first < longest || !scaled_magnitude(value, decimals, n)) {
         return std::to_chars(first, last, value, std::chars_format::fixed, decimals);
     }
-    const auto bits = std::bit_cast<std::uint64_t>(value);
-    const bool negative = (bits >> 63) != 0;
-    const auto biased = static_cast<int>((bits >> 52) & 0x7FF);
-    std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
-    int e = -1074;  // a subnormal (or zero): m · 2^-1074
-    if (biased != 0) {
-        m |= std::uint64_t{1} << 52;
-        e = biased - 1075;
-    }
-    static constexpr std::array<std::uint64_t, 4> pow10{1, 10, 100, 1000};
-    const std::uint64_t scale = pow10[static_cast<std::size_t>(decimals)];
-    const std::uint64_t scaled = m * scale;  // < 2^53 · 2^10: exact in 64 bits
-    std::uint64_t n = 0;                     // round(|value| · 10^decimals), ties to even
-    if (e >= 0) {
-        if (e >= 63 || scaled >= (std::uint64_t{1} << (63 - e))) {
-            return std::to_chars(first, last, value, std::chars_format::fixed, decimals);
-        }
-        n = scaled << e;
-    } else if (-e < 64) {
-        const int k = -e;
-        const std::uint64_t q = scaled >> k;
-        const std::uint64_t r = scaled & ((std::uint64_t{1} << k) - 1);
-        const std::uint64_t half = std::uint64_t{1} << (k - 1);
-        n = q + ((r > half || (r == half && (q & 1) != 0)) ? 1 : 0);
-    }  // else |value| · 10^decimals < 2^63 · 2^-64: below one half, n = 0
+    const bool negative = std::signbit(value);
     char* p = first;
     if (negative) *p++ = '-';
     // the integer part and the decimals, with constant divisors (multiplications, not divisions)

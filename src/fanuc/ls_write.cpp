@@ -4,6 +4,7 @@
 // fsync of the directory; docs/cli.md "Write protocol") and the /POS number format.
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -43,52 +44,135 @@ namespace {
 
 // ---- numbers ---------------------------------------------------------------------------------
 
-void append_number(std::string& out, double v) {
+[[noreturn]] [[gnu::cold]] [[gnu::noinline]] void fail_value(double v) {
     if (!std::isfinite(v)) {
         detail::fail(ErrorCode::NonFinite, "a /POS value is ", v, ": every value written must be a finite number");
     }
+    detail::fail(ErrorCode::OutOfRange, "a /POS value is ", v,
+                 ", beyond the plausibility limit of ±1e+06 mm or deg (tol::max_length_mm, tol::max_angle_deg): "
+                 "no controller holds such a value; check the edit that produced it");
+}
+
+/// The checks of every value written: finite and within ±1e6 (Error(NonFinite), Error(OutOfRange)).
+inline void check_value(double v) {
     // /POS values are mm (X, Y, Z, linear axes) or degrees (W, P, R, rotary axes), both limited to
     // ±1e6: a controller never holds more, and the text stays short (at most "-1000000.000")
     static_assert(tol::max_length_mm == 1e6 && tol::max_angle_deg == 1e6, "update the message");
-    if (!(std::abs(v) <= tol::max_length_mm)) {
-        detail::fail(ErrorCode::OutOfRange, "a /POS value is ", v,
-                     ", beyond the plausibility limit of ±1e+06 mm or deg (tol::max_length_mm, tol::max_angle_deg): "
-                     "no controller holds such a value; check the edit that produced it");
+    if (!(std::abs(v) <= tol::max_length_mm)) [[unlikely]] {
+        fail_value(v);  // NaN fails the comparison too
     }
-    if (std::abs(v) < tol::print_zero) {
-        out += "0.000";
-        return;
+}
+
+/// What the /POS text of a checked value is, as a number: 0 for the values written "0.000", else
+/// ±round(|v| · 1000) (detail::scaled_magnitude, the digits to_chars_fixed prints). Two values
+/// print the same exactly when their keys are equal: the text is "0.000", or the sign, the integer
+/// part without a leading zero, the point and three decimals, all given by the key.
+inline std::int64_t print_key(double v) noexcept {
+    if (std::abs(v) < tol::print_zero) return 0;
+    std::uint64_t n = 0;
+    // |v| ≤ 1e6 (check_value), so |v| · 1000 < 2^63: the fast path always applies
+    [[maybe_unused]] const bool fast = detail::scaled_magnitude(v, 3, n);
+    const auto k = static_cast<std::int64_t>(n);
+    return std::signbit(v) ? -k : k;
+}
+
+/// "00", "01", .. "99": two digits per step when a number is written.
+constexpr std::array<char, 200> digit_pairs = [] {
+    std::array<char, 200> a{};
+    for (std::size_t i = 0; i < 100; ++i) {
+        a[2 * i] = static_cast<char>('0' + i / 10);
+        a[2 * i + 1] = static_cast<char>('0' + i % 10);
     }
-    char buf[32];
-    auto [p, ec] = detail::to_chars_fixed(buf, buf + sizeof buf, v, 3);  // std::to_chars's characters, faster
-    std::string_view s(buf, static_cast<std::size_t>(p - buf));
-    if (s == "0.000" || s == "-0.000") {
-        out += "0.000";
-        return;
+    return a;
+}();
+
+/// Length of the /POS text of a value with this print_key: "0.000", or the sign, the digits of
+/// the integer part (none when it is 0), the point and three decimals.
+inline std::size_t number_length(std::int64_t key) noexcept {
+    if (key == 0) return 5;
+    const auto q = static_cast<std::uint64_t>(key < 0 ? -key : key) / 1000;  // ≤ 1e6
+    const std::size_t digits = q == 0        ? 0
+                               : q < 10      ? 1
+                               : q < 100     ? 2
+                               : q < 1000    ? 3
+                               : q < 10000   ? 4
+                               : q < 100000  ? 5
+                               : q < 1000000 ? 6
+                                             : 7;
+    return (key < 0 ? 1 : 0) + digits + 4;
+}
+
+/// Writes the /POS text of a value with this print_key ending just before `end` (at most 12
+/// characters, "-1000000.000"), backwards, and returns where it starts: three decimals, the
+/// leading zero of |v| < 1 dropped (".215", "-.063"), "0.000" for key 0.
+inline char* put_number_before(char* end, std::int64_t key) noexcept {
+    char* s = end;
+    if (key == 0) {
+        s -= 5;
+        std::memcpy(s, "0.000", 5);
+        return s;
     }
-    if (s.size() >= 2 && s[0] == '0' && s[1] == '.') {
-        s.remove_prefix(1);
-    } else if (s.size() >= 3 && s[0] == '-' && s[1] == '0' && s[2] == '.') {
-        out += '-';
-        s.remove_prefix(2);
+    const auto n = static_cast<std::uint64_t>(key < 0 ? -key : key);
+    auto q = static_cast<std::uint32_t>(n / 1000);  // ≤ 1e6
+    const auto r = static_cast<std::uint32_t>(n % 1000);
+    s -= 2;
+    std::memcpy(s, &digit_pairs[(r % 100) * 2], 2);
+    *--s = static_cast<char>('0' + r / 100);
+    *--s = '.';
+    while (q >= 100) {
+        s -= 2;
+        std::memcpy(s, &digit_pairs[(q % 100) * 2], 2);
+        q /= 100;
     }
-    out += s;
+    if (q >= 10) {
+        s -= 2;
+        std::memcpy(s, &digit_pairs[q * 2], 2);
+    } else if (q != 0) {
+        *--s = static_cast<char>('0' + q);
+    }
+    if (key < 0) *--s = '-';
+    return s;
+}
+
+/// The room put_field may write: a field of up to 16 characters is padded by one store of 16 blanks.
+constexpr std::size_t field_room = 16;
+
+/// Writes the /POS text of `v` right-aligned in a field of `width` (≤ 16) characters, widening
+/// when the number is longer, at `p`, which must have field_room bytes of room; returns the end.
+/// Throws as check_value.
+inline char* put_field(char* p, double v, std::size_t width) {
+    check_value(v);
+    const std::int64_t key = print_key(v);
+    const std::size_t len = number_length(key);
+    std::memcpy(p, "                ", field_room);  // the padding, and blanks the number overwrites
+    char* const end = p + (len < width ? width : len);
+    put_number_before(end, key);
+    return end;
+}
+
+void append_number(std::string& out, double v) {
+    check_value(v);
+    char buf[16];
+    char* const end = buf + sizeof buf;
+    const char* s = put_number_before(end, print_key(v));
+    out.append(s, static_cast<std::size_t>(end - s));
 }
 
 void append_field(std::string& out, double v, std::size_t width = 10) {
-    std::string num;
-    append_number(num, v);
-    if (num.size() < width) out.append(width - num.size(), ' ');
-    out += num;
+    check_value(v);
+    char buf[16];
+    char* const end = buf + sizeof buf;
+    const char* s = put_number_before(end, print_key(v));
+    const auto len = static_cast<std::size_t>(end - s);
+    if (len < width) out.append(width - len, ' ');
+    out.append(s, static_cast<std::size_t>(end - s));
 }
 
 bool prints_same_value(double a, double b) {
     if (a == b) return true;
-    std::string sa;
-    std::string sb;
-    append_number(sa, a);
-    append_number(sb, b);
-    return sa == sb;
+    check_value(a);
+    check_value(b);
+    return print_key(a) == print_key(b);
 }
 
 bool prints_same_axes(const std::vector<AxisValue>& a, const std::vector<AxisValue>& b) {
@@ -118,8 +202,10 @@ bool any_value_flagged(const GroupValues& g) noexcept {
 bool all_values_untaught(const GroupValues& g) noexcept { return !g.taught && !any_value_flagged(g); }
 
 std::string_view first_eol(std::string_view raw) noexcept {
-    const auto k = raw.find_first_of("\r\n");
-    if (k == std::string_view::npos) return {};
+    // a loop, not find_first_of("\r\n"), which calls memchr over the set for every byte
+    std::size_t k = 0;
+    while (k < raw.size() && raw[k] != '\r' && raw[k] != '\n') ++k;
+    if (k == raw.size()) return {};
     if (raw[k] == '\r' && k + 1 < raw.size() && raw[k + 1] == '\n') return raw.substr(k, 2);
     return raw.substr(k, 1);
 }
@@ -128,27 +214,63 @@ void ensure_line_start(std::string& out, std::string_view eol) {
     if (!out.empty() && out.back() != '\n' && out.back() != '\r') out += eol;
 }
 
-void append_stars(std::string& out) { out += " ********"; }
-
-void append_axis(std::string& out, std::string_view name, const AxisValue& v, bool untaught) {
-    out += '\t';
-    out += name;
-    out += '=';
-    if (untaught) {
-        append_stars(out);
-    } else {
-        append_field(out, v.value);
+/// Writes a group's text straight into the output: write_group makes room for the most the group
+/// can take (the constructor), writes through a pointer and gives back what it did not use
+/// (finish). No temporaries and no capacity check per piece: this runs for every regenerated group.
+class GroupText {
+public:
+    GroupText(std::string& out, std::size_t most) : out_(out), start_(out.size()) {
+        out_.resize(start_ + most);
+        p_ = out_.data() + start_;
     }
-    out += v.unit == AxisUnit::Mm ? "  mm" : " deg";
-}
+    GroupText(const GroupText&) = delete;
+    GroupText& operator=(const GroupText&) = delete;
+    /// Gives back the room not used.
+    void finish() { out_.resize(static_cast<std::size_t>(p_ - out_.data())); }
 
-void append_frame_number(std::string& out, const std::optional<int>& n) {
-    if (n) {
-        out += std::to_string(*n);
-    } else {
-        out += 'F';
+    void put(char c) noexcept { *p_++ = c; }
+    void put(std::string_view s) noexcept {
+        if (s.empty()) return;  // (a default string_view's data() is null, which memcpy must not get)
+        std::memcpy(p_, s.data(), s.size());
+        p_ += s.size();
     }
-}
+    /// A small non-negative number (1..9, a group or axis number) as one digit.
+    void digit(std::size_t d) noexcept { *p_++ = static_cast<char>('0' + d); }
+    /// An UF / UT number, or 'F' when untaught (nullopt); the number is ≥ 0 (write_group checks).
+    void frame_number(const std::optional<int>& n) noexcept {
+        if (!n) {
+            *p_++ = 'F';
+            return;
+        }
+        p_ = std::to_chars(p_, p_ + 10, *n).ptr;  // ≤ 10 digits
+    }
+    /// A value right-aligned in a field of `width` (≤ 16) characters, widening when longer (the
+    /// room of the group includes field_room after its last item, see write_group).
+    void field(double v, std::size_t width) { p_ = put_field(p_, v, width); }
+
+    /// "\tJ1=    25.000 deg": an axis written by name, its value (or " ********") and unit.
+    void axis(char letter, std::size_t index, const AxisValue& v, bool untaught) {
+        put('\t');
+        put(letter);
+        digit(index);
+        put('=');
+        if (untaught) {
+            put(" ********");
+        } else {
+            field(v.value, 10);
+        }
+        put(v.unit == AxisUnit::Mm ? std::string_view("  mm") : std::string_view(" deg"));
+    }
+
+private:
+    std::string& out_;
+    std::size_t start_;
+    char* p_ = nullptr;
+};
+
+/// The most one value item of a group takes without the name prefix: "\tE1=-1000000.000  mm,"
+/// and a line end of `eol_size` bytes (a field widens to at most 12 characters).
+constexpr std::size_t max_item_bytes = 1 + 2 + 3 + 12 + 4 + 1;
 
 void write_group(std::string& out, const PositionGroup& g, std::string_view eol) {
     if (g.group < 1 || g.group > max_motion_groups) {
@@ -165,26 +287,49 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
     if (g.utool && *g.utool < 0) {
         detail::fail(ErrorCode::OutOfRange, "GP", g.group, " has UT ", *g.utool, ": tool numbers are 0 or more");
     }
-    out += "   GP";
-    out += std::to_string(g.group);
-    out += ':';
-    out += eol;
-    out += "\tUF : ";
-    append_frame_number(out, g.uframe);
-    out += ", UT : ";
-    append_frame_number(out, g.utool);
-    out += ",\t";
     const bool cartesian = g.representation == Representation::Cartesian;
+    if (!cartesian && (g.joints.empty() || g.joints.size() > max_joints)) {
+        // (checked before anything is written; nothing above throws, so the error is the same)
+        detail::fail(ErrorCode::InvalidArgument, "the joint group GP", g.group, " has ", g.joints.size(),
+                     " joints: 1 to ", max_joints, " (J1..J9) can be written");
+    }
     const bool all_stars = all_values_untaught(g);
+    // the CONFIG text: as found while the CONFIG is as read (or not readable), else regenerated
+    std::string regenerated_config;
+    std::string_view config;
+    std::string_view keyword;
     if (g.has_config) {
         const bool same_config = g.original.has_config && g.config == g.original.config && !g.config_text.empty();
-        out += "\t";
-        out += g.config_keyword.empty() ? std::string_view("CONFIG") : std::string_view(g.config_keyword);
-        out += " : '";
-        out += (same_config || !g.config_parsed) ? g.config_text : g.config.to_string();
-        out += "',";
+        if (same_config || !g.config_parsed) {
+            config = g.config_text;
+        } else {
+            regenerated_config = g.config.to_string();
+            config = regenerated_config;
+        }
+        keyword = g.config_keyword.empty() ? std::string_view("CONFIG") : std::string_view(g.config_keyword);
     }
-    out += eol;
+    const std::size_t items = cartesian ? 6 + g.extended_axes.size() : g.joints.size() + g.extended_axes.size();
+    // "   GPk:" eol "\tUF : n, UT : n,\t" "\tKEYWORD : '...'," eol, then the items and their lines
+    const std::size_t most = 7 + 6 + 10 + 7 + 10 + 2 + 2 + keyword.size() + 4 + config.size() + 2 +
+                             items * (max_item_bytes + g.name_prefix.size()) + (items + 3) * eol.size() + field_room;
+    GroupText t(out, most);
+    t.put("   GP");
+    t.digit(static_cast<std::size_t>(g.group));
+    t.put(':');
+    t.put(eol);
+    t.put("\tUF : ");
+    t.frame_number(g.uframe);
+    t.put(", UT : ");
+    t.frame_number(g.utool);
+    t.put(",\t");
+    if (g.has_config) {
+        t.put('\t');
+        t.put(keyword);
+        t.put(" : '");
+        t.put(config);
+        t.put("',");
+    }
+    t.put(eol);
     // a group whose every value is "********" is written as controllers write it: no ',' after
     // "R = ******** deg" and "E1 = ********  mm" on the next line
     bool every_value_starred = all_stars;
@@ -194,60 +339,65 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
         for (const auto& e : g.extended_axes) every_value_starred = every_value_starred && e.untaught;
     }
     if (cartesian) {
-        static constexpr std::string_view names[6] = {"X", "Y", "Z", "W", "P", "R"};
+        static constexpr char names[6] = {'X', 'Y', 'Z', 'W', 'P', 'R'};
         const double v[6] = {g.xyzwpr.x, g.xyzwpr.y, g.xyzwpr.z, g.xyzwpr.w, g.xyzwpr.p, g.xyzwpr.r};
         for (std::size_t k = 0; k < 6; ++k) {
-            out += '\t';
-            out += g.name_prefix;
-            out += names[k];
-            out += std::string_view(" = ");
+            t.put('\t');
+            t.put(g.name_prefix);
+            t.put(names[k]);
+            t.put(" = ");
             if (all_stars || g.untaught_xyzwpr[k]) {
-                out += std::string_view("********");  // "X = ********  mm"
+                t.put("********");  // "X = ********  mm"
             } else {
-                append_field(out, v[k], 9);  // "X =   550.000": a blank, then 9 wide (widening beyond)
+                t.field(v[k], 9);  // "X =   550.000": a blank, then 9 wide (widening beyond)
             }
-            out += k < 3 ? std::string_view("  mm") : std::string_view(" deg");
+            t.put(k < 3 ? std::string_view("  mm") : std::string_view(" deg"));
             if (k == 2) {
-                out += ',';
-                out += eol;
+                t.put(',');
+                t.put(eol);
             } else if (k < 5) {
-                out += ',';
+                t.put(',');
             }
         }
-        if (!g.extended_axes.empty() && !every_value_starred) out += ',';
-        out += eol;
+        if (!g.extended_axes.empty() && !every_value_starred) t.put(',');
+        t.put(eol);
     } else {
-        if (g.joints.empty() || g.joints.size() > max_joints) {
-            detail::fail(ErrorCode::InvalidArgument, "the joint group GP", g.group, " has ", g.joints.size(),
-                         " joints: 1 to ", max_joints, " (J1..J9) can be written");
-        }
         for (std::size_t k = 0; k < g.joints.size(); ++k) {
-            append_axis(out, "J" + std::to_string(k + 1), g.joints[k], all_stars || g.joints[k].untaught);
+            t.axis('J', k + 1, g.joints[k], all_stars || g.joints[k].untaught);
             const bool last = k + 1 == g.joints.size();
-            if (!last || !g.extended_axes.empty()) out += ',';
-            if (last || k % 3 == 2) out += eol;
+            if (!last || !g.extended_axes.empty()) t.put(',');
+            if (last || k % 3 == 2) t.put(eol);
         }
     }
     for (std::size_t k = 0; k < g.extended_axes.size(); ++k) {
         if (cartesian && every_value_starred) {
-            out += "\tE";  // "E1 = ********  mm"
-            out += std::to_string(k + 1);
-            out += " = ********";
-            out += g.extended_axes[k].unit == AxisUnit::Mm ? "  mm" : " deg";
+            t.put("\tE");  // "E1 = ********  mm"
+            t.digit(k + 1);
+            t.put(" = ********");
+            t.put(g.extended_axes[k].unit == AxisUnit::Mm ? std::string_view("  mm") : std::string_view(" deg"));
         } else {
-            append_axis(out, "E" + std::to_string(k + 1), g.extended_axes[k], all_stars || g.extended_axes[k].untaught);
+            t.axis('E', k + 1, g.extended_axes[k], all_stars || g.extended_axes[k].untaught);
         }
         if (k + 1 < g.extended_axes.size()) {
-            out += ',';
+            t.put(',');
         } else {
-            out += eol;
+            t.put(eol);
         }
     }
+    t.finish();
 }
 
 void write_position(std::string& out, const Position& p, std::string_view default_eol) {
-    std::string_view eol = first_eol(p.header_raw);
-    if (eol.empty()) eol = default_eol;
+    // the point's line end (of its header line, else the program's), looked up only when needed:
+    // a point whose header and footer are kept and whose groups have their own needs none
+    std::optional<std::string_view> point_eol;
+    auto eol = [&]() -> std::string_view {
+        if (!point_eol) {
+            point_eol = first_eol(p.header_raw);
+            if (point_eol->empty()) point_eol = default_eol;
+        }
+        return *point_eol;
+    };
     out += p.leading_raw;
     const bool header_same = !p.header_raw.empty() && p.number == p.original_number && p.comment == p.original_comment;
     if (header_same) {
@@ -260,7 +410,7 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
             detail::fail(ErrorCode::InvalidArgument, "the comment of P[", p.number,
                          "] contains a quote or a line break: /POS comments cannot hold them");
         }
-        ensure_line_start(out, eol);
+        ensure_line_start(out, eol());
         out += "P[";
         out += std::to_string(p.number);
         if (p.comment) {
@@ -269,24 +419,24 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
             out += '"';
         }
         out += "]{";
-        out += eol;
+        out += eol();
     }
     for (const auto& g : p.groups) {
-        const bool keep = !g.raw.empty() &&
-                          (static_cast<const GroupValues&>(g) == g.original || ls_internal::prints_same(g, g.original));
+        // (prints_same is true for values equal to those read, so no `g == g.original` first)
+        const bool keep = !g.raw.empty() && ls_internal::prints_same(g, g.original);
         if (keep) {
             out += g.raw;
         } else {
             std::string_view geol = first_eol(g.raw);
-            if (geol.empty()) geol = eol;
+            if (geol.empty()) geol = eol();
             ensure_line_start(out, geol);
             write_group(out, g, geol);
         }
     }
     if (p.footer_raw.empty()) {
-        ensure_line_start(out, eol);
+        ensure_line_start(out, eol());
         out += "};";
-        out += eol;
+        out += eol();
     } else {
         out += p.footer_raw;
     }
@@ -294,9 +444,17 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
 
 template <typename Lines>
 void append_lines(std::string& out, const Lines& lines) {
+    // one resize for all the lines, then copies through a pointer (an append per piece costs more
+    // than the copy of a 30-byte /MN line)
+    std::size_t n = 0;
+    for (const auto& l : lines) n += l.text.size() + l.eol.size();
+    const std::size_t start = out.size();
+    out.resize(start + n);
+    char* p = out.data() + start;
     for (const auto& l : lines) {
-        out += l.text;
-        out += l.eol;
+        if (!l.text.empty()) std::memcpy(p, l.text.data(), l.text.size());
+        p += l.text.size();
+        for (char c : l.eol) *p++ = c;
     }
 }
 
