@@ -165,6 +165,9 @@ namespace {
 /// The value among a, a − 360, a + 360 nearest `reference` that lies within ±(180 + print_zero),
 /// for a ∈ [−180, 180]: an angle on the side of ±180 where the reference is (it prints ±180.000).
 double wrap_near(double a, double reference) noexcept {
+    // |a| ≤ 179: a ± 360 lies beyond ±181, never within ±(180 + print_zero), so a is the answer
+    // (the common case, without the two candidates: this runs six times for every edited point)
+    if (std::abs(a) <= 179.0) return a;
     double best = a;
     for (double c : {a - 360.0, a + 360.0}) {
         if (std::abs(c) <= 180.0 + tol::print_zero && std::abs(c - reference) < std::abs(best - reference)) best = c;
@@ -195,8 +198,13 @@ Xyzwpr Pose::xyzwpr_near(const Xyzwpr& reference) const {
                      reference.r, ") contain a non-finite value: the reference must be finite angles in degrees");
     }
     Xyzwpr v{t_.x(), t_.y(), t_.z(), 0.0, 0.0, 0.0};
-    const double cos_p = std::hypot(R_(0, 0), R_(1, 0));
-    if (cos_p < tol::gimbal_nearest_cos_pitch) {
+    // cos p = hypot(R(0,0), R(1,0)) ≥ max(|R(0,0)|, |R(1,0)|) (also as rounded: hypot is faithful
+    // and the maximum is a double), so the gimbal needs both below the threshold: hypot, a call of
+    // ~50 instructions, only then
+    const bool near_gimbal = std::abs(R_(0, 0)) < tol::gimbal_nearest_cos_pitch &&
+                             std::abs(R_(1, 0)) < tol::gimbal_nearest_cos_pitch &&
+                             std::hypot(R_(0, 0), R_(1, 0)) < tol::gimbal_nearest_cos_pitch;
+    if (near_gimbal) {
         // P = ±90: R = Rz(r)·Ry(±90)·Rx(w) depends on w ∓ r only (docs/conventions.md §3):
         // P = +90: R(0,1) = sin(w − r), R(1,1) = cos(w − r); P = −90: R(0,1) = −sin(w + r),
         // R(1,1) = cos(w + r). Keep the reference W, derive R.
@@ -207,7 +215,7 @@ Xyzwpr Pose::xyzwpr_near(const Xyzwpr& reference) const {
             up ? v.w - rad_to_deg(std::atan2(R_(0, 1), R_(1, 1))) : rad_to_deg(std::atan2(-R_(0, 1), R_(1, 1))) - v.w;
         v.r = wrap_near(wrap_deg(r), reference.r);
     } else {
-        const auto a = detail::zyx_angles_off_gimbal(R_);  // cos_p ≥ 1e-10 > tol::gimbal_cos_pitch
+        const auto a = detail::zyx_angles_off_gimbal(R_);  // cos p ≥ 1e-10 > tol::gimbal_cos_pitch
         const double w0 = rad_to_deg(a.x), p0 = rad_to_deg(a.y), r0 = rad_to_deg(a.z);
         // the two branches, each angle on the reference's side of ±180
         const double wa = wrap_near(w0, reference.w), pa = wrap_near(p0, reference.p), ra = wrap_near(r0, reference.r);

@@ -59,6 +59,36 @@ Xyzwpr written_xyzwpr(const Pose& edited, const Pose& input, const Xyzwpr& curre
     return edited.xyzwpr_near(as_read);
 }
 
+/// The edit of shift and tool_shift: uf_T_tool' = left · uf_T_tool (left given) or uf_T_tool ·
+/// right. Nothing else of the point changes, so edit_points_with takes a shorter path for it than
+/// for a CartesianEdit: no CartesianPoint built and copied (its vector and comment), no call through
+/// std::function, and of the group only X Y Z W P R compared and written.
+struct PoseProduct {
+    const Pose* left = nullptr;
+    const Pose* right = nullptr;
+    [[nodiscard]] Pose apply(const Pose& uf_T_tool) const {
+        return left != nullptr ? *left * uf_T_tool : uf_T_tool * *right;
+    }
+};
+
+/// The uf_T_tool of a taught Cartesian group, checked as to_cartesian_point checks it (the same
+/// errors and messages: a value beyond the plausibility limits, a non-finite or implausible
+/// extended axis, "GPg of P[n]: ..."), without building the CartesianPoint.
+Pose point_pose(const Position& position, const PositionGroup& group) {
+    try {
+        Pose uf_T_tool = Pose::from_xyzwpr(group.xyzwpr);
+        if (!group.extended_axes.empty()) {
+            std::vector<double> axes;
+            axes.reserve(group.extended_axes.size());
+            for (const auto& e : group.extended_axes) axes.push_back(e.value);
+            detail::require_axis_values(axes, "extended axis E");
+        }
+        return uf_T_tool;
+    } catch (const Error& e) {
+        throw Error(e.code(), detail::message("GP", group.group, " of P[", position.number, "]: ", e.what()));
+    }
+}
+
 bool in_ranges(const std::vector<NumberRange>& ranges, int n) {
     for (const auto& r : ranges) {
         if (n >= r.first && n <= r.last) return true;
@@ -353,6 +383,11 @@ public:
         swap(current, nv);  // nv now holds the old values
         if (on_) groups_.emplace_back(&g, std::move(nv));
     }
+    /// Writes new X Y Z W P R into `g` (nothing else changes), keeping what `g` held.
+    void write_pose(PositionGroup& g, const Xyzwpr& v) {
+        if (on_) poses_.emplace_back(&g, g.xyzwpr);
+        g.xyzwpr = v;
+    }
     /// Writes `comment` into `p`, keeping what `p` held.
     void write_comment(Position& p, const std::string& comment) {
         std::optional<std::string> old = std::exchange(p.comment, comment);
@@ -386,8 +421,8 @@ private:
 /// limits) restores the program too. A selection whose filters matched nothing has changed nothing,
 /// and is refused after the pass.
 EditReport edit_points_with(Program& program, const PointSelection& selection, const CartesianEdit& cartesian,
-                            const JointEdit& joint, const std::vector<int>& incremental, bool checked,
-                            FrameScope scope) {
+                            const JointEdit& joint, const std::vector<int>& incremental, bool checked, FrameScope scope,
+                            const PoseProduct* product = nullptr) {
     const bool one_frame = checked && !selection.all_frames && scope != FrameScope::Any;
     Undo undo(one_frame, program.positions.size());
     std::optional<int> first_frame;  // the UF (UT) of the first transformed group, for one_frame
@@ -397,13 +432,12 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
     try {
         for (auto& pos : program.positions) {
             for (auto& g : pos.groups) {
-                EditEntry e;
+                EditEntry& e = report.entries.emplace_back();  // filled in place (on a throw the report is dropped)
                 e.point = pos.number;
                 e.group = g.group;
                 if (!selection.matches(pos, g)) {
                     e.status = EditStatus::NotSelected;
                     e.reason = "outside the selection";
-                    report.entries.push_back(std::move(e));
                     continue;
                 }
                 ++matched;
@@ -464,6 +498,33 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
                                          " (internal: check_selection did not refuse them)");
                         }
                     }
+                    if (product != nullptr) {
+                        // shift / tool_shift: what the CartesianEdit path below does for an edit that
+                        // changes uf_T_tool only, each check in the same order with the same message
+                        const Pose in = point_pose(pos, g);
+                        const Pose out = product->apply(in);
+                        if (g.uframe.value_or(0) < 0 || g.utool.value_or(0) < 0) {
+                            detail::fail(ErrorCode::OutOfRange, "the edit of P[", pos.number, "] GP", g.group,
+                                         " returned UF ", g.uframe.value_or(0), " and UT ", g.utool.value_or(0),
+                                         ": frame numbers are 0 or more");
+                        }
+                        detail::require_lengths(out.translation(), "the position of the point (uf_T_tool)");
+                        e.before = g.xyzwpr;
+                        if (nearly_same_pose(out, in)) {
+                            e.status = EditStatus::Unchanged;
+                        } else {
+                            const Xyzwpr v =
+                                written_xyzwpr(out, in, g.xyzwpr, g.raw.empty() ? g.xyzwpr : g.original.xyzwpr);
+                            if (ls_internal::prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr)) {
+                                e.status = EditStatus::Unchanged;
+                            } else {
+                                undo.write_pose(g, v);
+                                e.status = EditStatus::Changed;
+                            }
+                        }
+                        e.after = g.xyzwpr;
+                        continue;
+                    }
                     const CartesianPoint in = to_cartesian_point(pos, g);
                     const CartesianPoint out = cartesian(in);
                     if (out.extended_axes.size() != in.extended_axes.size()) {
@@ -501,7 +562,6 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
                     }
                     e.after = g.xyzwpr;
                 }
-                report.entries.push_back(std::move(e));
             }
         }
     } catch (...) {
@@ -522,25 +582,15 @@ EditReport edit_points(Program& program, const PointSelection& selection, const 
 }
 
 EditReport shift(Program& program, const Pose& offset, const PointSelection& selection) {
-    return edit_points_with(
-        program, selection,
-        [&](const CartesianPoint& p) {
-            CartesianPoint q = p;
-            q.uf_T_tool = offset * p.uf_T_tool;
-            return q;
-        },
-        {}, incremental_points(program), true, FrameScope::OneUframe);
+    const PoseProduct product{&offset, nullptr};  // uf_T_tool' = offset · uf_T_tool
+    return edit_points_with(program, selection, {}, {}, incremental_points(program), true, FrameScope::OneUframe,
+                            &product);
 }
 
 EditReport tool_shift(Program& program, const Pose& right, const PointSelection& selection) {
-    return edit_points_with(
-        program, selection,
-        [&](const CartesianPoint& p) {
-            CartesianPoint q = p;
-            q.uf_T_tool = p.uf_T_tool * right;
-            return q;
-        },
-        {}, incremental_points(program), true, FrameScope::OneUtool);
+    const PoseProduct product{nullptr, &right};  // uf_T_tool' = uf_T_tool · right
+    return edit_points_with(program, selection, {}, {}, incremental_points(program), true, FrameScope::OneUtool,
+                            &product);
 }
 
 EditReport reexpress(Program& program, int new_uframe, int new_utool, const FrameTable& frames,

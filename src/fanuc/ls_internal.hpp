@@ -12,6 +12,7 @@
 // (the library is built without link-time optimisation: a call into another file for each
 // character would show in bench_fanuc_ls); the cold parts (error messages) are in ls_scan.cpp.
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -303,5 +304,9 @@ inline std::optional<AxisName> axis_name(std::string_view w) noexcept {
 /// True when the two value sets would be written identically (same frames, CONFIG, kind and
 /// every value printing the same with 3 decimals).
 [[nodiscard]] bool prints_same(const GroupValues& a, const GroupValues& b);
+
+/// prints_same for two groups that differ in X Y Z W P R only: every value not flagged in
+/// `untaught` prints the same (and throws as prints_same for a value that cannot be written).
+[[nodiscard]] bool prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std::array<bool, 6>& untaught);
 
 }  // namespace cellframe::fanuc::ls_internal

@@ -489,15 +489,20 @@ bool ls_internal::prints_same(const GroupValues& a, const GroupValues& b) {
     }
     if (a.representation == Representation::Cartesian) {
         if (a.untaught_xyzwpr != b.untaught_xyzwpr) return false;
-        const double va[6] = {a.xyzwpr.x, a.xyzwpr.y, a.xyzwpr.z, a.xyzwpr.w, a.xyzwpr.p, a.xyzwpr.r};
-        const double vb[6] = {b.xyzwpr.x, b.xyzwpr.y, b.xyzwpr.z, b.xyzwpr.w, b.xyzwpr.p, b.xyzwpr.r};
-        for (std::size_t k = 0; k < 6; ++k) {
-            if (!a.untaught_xyzwpr[k] && !prints_same_value(va[k], vb[k])) return false;
-        }
+        if (!prints_same_xyzwpr(a.xyzwpr, b.xyzwpr, a.untaught_xyzwpr)) return false;
     } else if (!prints_same_axes(a.joints, b.joints)) {
         return false;
     }
     return prints_same_axes(a.extended_axes, b.extended_axes);
+}
+
+bool ls_internal::prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std::array<bool, 6>& untaught) {
+    const double va[6] = {a.x, a.y, a.z, a.w, a.p, a.r};
+    const double vb[6] = {b.x, b.y, b.z, b.w, b.p, b.r};
+    for (std::size_t k = 0; k < 6; ++k) {
+        if (!untaught[k] && !prints_same_value(va[k], vb[k])) return false;
+    }
+    return true;
 }
 
 // ---- public ----------------------------------------------------------------------------------
