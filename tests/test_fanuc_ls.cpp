@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -634,6 +636,116 @@ TEST(LsNumbers, ValuesBeyondThePlausibilityLimitAreNeverWritten) {
     prog.positions[0].groups[0].xyzwpr.r = -1e7;
     EXPECT_CELLFRAME_ERROR((void)to_cartesian_point(prog.positions[0], prog.positions[0].groups[0]),
                            ErrorCode::OutOfRange, {"r is -1e+07 deg"});
+}
+
+namespace {
+
+/// The /POS text of a value by the rules of format_ls_number, from std::to_chars (the reference
+/// the writer's own integer formatting must reproduce).
+std::string reference_ls_number(double v) {
+    if (std::abs(v) < 5e-4) return "0.000";  // tol::print_zero
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+    std::string s(buf, r.ptr);
+    if (s == "0.000" || s == "-0.000") return "0.000";
+    if (s.rfind("0.", 0) == 0) s.erase(0, 1);
+    if (s.rfind("-0.", 0) == 0) s.erase(1, 1);
+    return s;
+}
+
+/// Seeded values of every kind a /POS value takes: magnitudes from 1e-5 to 1e6 (log-uniform),
+/// values with 3 decimals and their neighbours, exact ties at the fourth decimal (odd multiples of
+/// 1/16), the print-zero and plausibility limits.
+std::vector<double> ls_number_cases() {
+    std::mt19937_64 rng(default_seed + 31);
+    std::uniform_real_distribution<double> exponent(-5.0, 6.0);
+    std::uniform_int_distribution<std::int64_t> milli(-1000000000, 1000000000);
+    std::uniform_int_distribution<std::int64_t> sixteenths(-16000000, 16000000);
+    std::bernoulli_distribution negative(0.5);
+    std::vector<double> out = {0.0,
+                               -0.0,
+                               5e-4,
+                               -5e-4,
+                               std::nextafter(5e-4, 0.0),
+                               4.9999e-4,
+                               5.0001e-4,
+                               1e6,
+                               -1e6,
+                               0.0625,
+                               -0.0625,
+                               0.1875,
+                               999.9995,
+                               -999.9995,
+                               0.9995,
+                               1e-300,
+                               std::numeric_limits<double>::denorm_min()};
+    for (int i = 0; i < 200000; ++i) {
+        const double m = std::pow(10.0, exponent(rng));
+        out.push_back(negative(rng) ? -m : m);
+        const double k = static_cast<double>(milli(rng)) / 1000.0;
+        out.push_back(k);
+        out.push_back(std::nextafter(k, 2e6));
+        out.push_back(std::nextafter(k, -2e6));
+        const double tie = static_cast<double>(2 * sixteenths(rng) + 1) / 16.0;  // tie · 1000 ends in .5
+        out.push_back(tie);
+        out.push_back(std::nextafter(tie, negative(rng) ? 2e6 : -2e6));
+    }
+    out.erase(std::remove_if(out.begin(), out.end(), [](double v) { return !(std::abs(v) <= 1e6); }), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST(LsNumbers, EveryValuePrintsAsStdToCharsRoundsIt) {
+    // Property: format_ls_number and format_ls_field (the writer's formatting, exact integer
+    // rounding) give the characters of std::to_chars(fixed, 3) with the /POS rules applied.
+    for (const double v : ls_number_cases()) {
+        const std::string want = reference_ls_number(v);
+        ASSERT_EQ(format_ls_number(v), want) << std::hexfloat << v;
+        const std::string field = format_ls_field(v);
+        ASSERT_EQ(field, std::string(want.size() < 10 ? 10 - want.size() : 0, ' ') + want) << std::hexfloat << v;
+    }
+}
+
+TEST(LsNumbers, AGroupIsRegeneratedExactlyWhenAValuePrintsDifferently) {
+    // Property: a group whose values still print as read keeps its bytes; one whose value prints
+    // differently is regenerated. The file's layout is not the controller's (X's field one blank
+    // wider), so a regenerated group shows.
+    const std::string head =
+        "/PROG  T\n/ATTR\n/MN\n   1:J P[1] 100% FINE    ;\n/POS\nP[1]{\n   GP1:\n"
+        "\tUF : 1, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX =    ";
+    const std::string tail =
+        "  mm,\tY =     0.000  mm,\tZ =     0.000  mm,\n\tW =     0.000 deg,\tP =     0.000 deg,"
+        "\tR =     0.000 deg\n};\n/END\n";
+    std::mt19937_64 rng(default_seed + 32);
+    std::uniform_int_distribution<int> pick(0, 3);
+    std::size_t kept = 0;
+    std::size_t regenerated = 0;
+    const std::vector<double> cases = ls_number_cases();
+    for (std::size_t i = 0; i < cases.size(); i += 97) {
+        const std::string read_text = reference_ls_number(cases[i]);
+        const std::string text = head + read_text + tail;
+        Program prog = parse_ls(text, "x.ls");
+        double& x = prog.positions[0].groups[0].xyzwpr.x;
+        const double as_read = x;
+        // the new value: the same, a neighbour, half a unit of the last digit away, or another case
+        const double candidates[4] = {as_read, std::nextafter(as_read, pick(rng) < 2 ? 2e6 : -2e6),
+                                      as_read + (pick(rng) < 2 ? 5e-4 : -5e-4), cases[(i * 7919) % cases.size()]};
+        x = candidates[pick(rng)];
+        const bool same = reference_ls_number(x) == reference_ls_number(as_read);
+        const std::string out = to_ls_text(prog);
+        ASSERT_EQ(out == text, same) << std::hexfloat << as_read << " -> " << x;
+        if (same) {
+            ++kept;
+        } else {
+            ++regenerated;
+            const std::string written = reference_ls_number(x);
+            const std::string field = std::string(written.size() < 9 ? 9 - written.size() : 0, ' ') + written;
+            EXPECT_NE(out.find("\tX = " + field + "  mm,"), std::string::npos) << out;
+        }
+    }
+    EXPECT_GT(kept, 1000u);
+    EXPECT_GT(regenerated, 1000u);
 }
 
 TEST(LsWrite, UnwritableValuesAreRefused) {

@@ -331,3 +331,99 @@ TEST(LsOrientationProperty, ShiftThenInverseThroughTheFileRestoresTheText) {
     RecordProperty("points_compared", static_cast<int>(compared));
     RecordProperty("points_restored", static_cast<int>(restored));
 }
+
+// ---- shift and tool_shift are edit_points with the same product ---------------------------------
+
+namespace {
+
+/// edit_points with uf_T_tool' = O · uf_T_tool (or uf_T_tool · O): the general path, with a
+/// CartesianPoint per point, that shift and tool_shift shorten.
+EditReport general_product(Program& prog, const Pose& O, bool tool) {
+    return edit_points(prog, {}, [&](const CartesianPoint& p) {
+        CartesianPoint q = p;
+        q.uf_T_tool = tool ? p.uf_T_tool * O : O * p.uf_T_tool;
+        return q;
+    });
+}
+
+::testing::AssertionResult same_reports(const EditReport& a, const EditReport& b) {
+    if (a.entries.size() != b.entries.size()) {
+        return ::testing::AssertionFailure() << a.entries.size() << " entries against " << b.entries.size();
+    }
+    for (std::size_t i = 0; i < a.entries.size(); ++i) {
+        const EditEntry& x = a.entries[i];
+        const EditEntry& y = b.entries[i];
+        if (x.point != y.point || x.group != y.group || x.status != y.status || x.reason != y.reason ||
+            x.before != y.before || x.after != y.after) {
+            return ::testing::AssertionFailure() << "entry " << i << " (P[" << x.point << "] GP" << x.group << ", "
+                                                 << to_string(x.status) << " / " << to_string(y.status) << ") differs";
+        }
+    }
+    return ::testing::AssertionSuccess();
+}
+
+}  // namespace
+
+TEST(LsOrientationProperty, ShiftAndToolShiftAreEditPointsWithTheSameProduct) {
+    // shift and tool_shift edit the pose directly (no CartesianPoint, no callback); what they give —
+    // every report entry, bit for bit, the text written, and the error of a point moved too far —
+    // is what edit_points gives with the same product, for points read from a file and for points
+    // set in memory (no original bytes: the reference of the W, P, R choice is then the values)
+    std::mt19937_64 rng(default_seed + 3);
+    std::size_t changed = 0;
+    std::size_t unchanged = 0;
+    for (int c = 0; c < 24; ++c) {
+        SCOPED_TRACE("case " + std::to_string(c));
+        const std::string text = program_text(random_points(rng, 30));
+        Pose O;
+        switch (c % 6) {
+            case 0: O = Pose::from_translation({milli(rng, -300, 300), milli(rng, -300, 300), 0.0}); break;
+            case 1: O = Pose(); break;
+            case 2: O = Pose::from_xyzwpr({1e-11, 0.0, 0.0, 0.0, 0.0, 1e-12}); break;  // below the unchanged tolerance
+            case 3: O = Pose::from_xyzwpr({0.0, 0.0, 0.0, 0.0, 0.0, 2e-4}); break;     // prints the same at some points
+            default: O = random_offset(rng, 300.0, c < 12 ? 2.0 : 180.0); break;
+        }
+        for (const bool tool : {false, true}) {
+            for (const bool in_memory : {false, true}) {
+                Program a = parse_ls(text, "a.ls");
+                if (in_memory) {
+                    for (auto& p : a.positions) {
+                        for (auto& g : p.groups) g.raw.clear();
+                    }
+                }
+                Program b = a;
+                const EditReport ra = tool ? tool_shift(a, O) : shift(a, O);
+                const EditReport rb = general_product(b, O, tool);
+                ASSERT_TRUE(same_reports(ra, rb));
+                ASSERT_EQ(to_ls_text(a), to_ls_text(b));
+                changed += ra.count(EditStatus::Changed);
+                unchanged += ra.count(EditStatus::Unchanged);
+            }
+        }
+    }
+    EXPECT_GT(changed, 1000u);
+    EXPECT_GT(unchanged, 1000u);
+    // a point moved beyond the plausibility limit: the same error (shift also restores the program)
+    const std::string text = program_text({{999999.0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}});
+    for (const bool tool : {false, true}) {
+        Program a = parse_ls(text, "a.ls");
+        Program b = parse_ls(text, "b.ls");
+        const Pose far = Pose::from_translation({10.0, 0.0, 0.0});
+        std::string shift_error;
+        std::string general_error;
+        try {
+            (void)(tool ? tool_shift(a, far) : shift(a, far));
+        } catch (const Error& e) {
+            EXPECT_EQ(e.code(), ErrorCode::OutOfRange);
+            shift_error = e.what();
+        }
+        try {
+            (void)general_product(b, far, tool);
+        } catch (const Error& e) {
+            general_error = e.what();
+        }
+        EXPECT_FALSE(shift_error.empty());
+        EXPECT_EQ(shift_error, general_error);
+        EXPECT_EQ(to_ls_text(a), text);
+    }
+}
