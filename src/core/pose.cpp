@@ -177,7 +177,7 @@ double wrap_near(double a, double reference) noexcept {
 
 /// |a − b| modulo 360, in [0, 180]. (No std::remainder on the common path: this runs six times
 /// for every edited point.)
-double angle_gap(double a, double b) noexcept {
+inline double angle_gap(double a, double b) noexcept {
     double d = std::abs(a - b);
     if (d > 360.0) d = std::fmod(d, 360.0);
     return d > 180.0 ? 360.0 - d : d;
@@ -186,7 +186,7 @@ double angle_gap(double a, double b) noexcept {
 /// a ∈ [0, 360] as an angle in (−180, 180].
 double wrap_from_0_360(double a) noexcept { return a > 180.0 ? a - 360.0 : a; }
 
-double gap_sum(double w, double p, double r, const Xyzwpr& reference) noexcept {
+[[gnu::always_inline]] inline double gap_sum(double w, double p, double r, const Xyzwpr& reference) noexcept {
     return angle_gap(w, reference.w) + angle_gap(p, reference.p) + angle_gap(r, reference.r);
 }
 

@@ -168,10 +168,16 @@ void append_field(std::string& out, double v, std::size_t width = 10) {
     out.append(s, static_cast<std::size_t>(end - s));
 }
 
-bool prints_same_value(double a, double b) {
+/// Values more than this apart never print the same: the text is sign · round(|v| · 1000)
+/// (0 for the values that print as zero, where the rounding gives 0 too), which is monotone in v
+/// and steps by at least one for every 0.001 (the margin covers the rounding of a − b).
+constexpr double never_same_gap = 1.1e-3;
+
+inline bool prints_same_value(double a, double b) {
     if (a == b) return true;
     check_value(a);
     check_value(b);
+    if (std::abs(a - b) > never_same_gap) return false;  // most edited values: no rounding needed
     return print_key(a) == print_key(b);
 }
 
@@ -497,12 +503,9 @@ bool ls_internal::prints_same(const GroupValues& a, const GroupValues& b) {
 }
 
 bool ls_internal::prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std::array<bool, 6>& untaught) {
-    const double va[6] = {a.x, a.y, a.z, a.w, a.p, a.r};
-    const double vb[6] = {b.x, b.y, b.z, b.w, b.p, b.r};
-    for (std::size_t k = 0; k < 6; ++k) {
-        if (!untaught[k] && !prints_same_value(va[k], vb[k])) return false;
-    }
-    return true;
+    return (untaught[0] || prints_same_value(a.x, b.x)) && (untaught[1] || prints_same_value(a.y, b.y)) &&
+           (untaught[2] || prints_same_value(a.z, b.z)) && (untaught[3] || prints_same_value(a.w, b.w)) &&
+           (untaught[4] || prints_same_value(a.p, b.p)) && (untaught[5] || prints_same_value(a.r, b.r));
 }
 
 // ---- public ----------------------------------------------------------------------------------
