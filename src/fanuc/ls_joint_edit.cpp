@@ -547,7 +547,8 @@ JointEditReport edit_with_joints(Program& program, const PointSelection& selecti
     for (std::size_t i = 0; i < o.axis_offsets.size(); ++i) out.axes[i].offset = o.axis_offsets[i];
     std::size_t next = 0;  // the plan lists the Joint entries of the probe, which are those of this report
     std::vector<bool> applied;
-    for_each_entry(program, out, [&](const Visit& v) {
+    // what is done to one entry; only joint entries, and edited ones when there are axis offsets
+    auto visit = [&](const Visit& v) {
         EditEntry& e = out.entries[v.entry];
         PositionGroup& g = program.positions[v.position].groups[v.group];
         if (edited(e.status) && g.representation == Representation::Cartesian) {
@@ -614,6 +615,12 @@ JointEditReport edit_with_joints(Program& program, const PointSelection& selecti
         j.joints_after = values(g.joints);
         j.extended_axes_after = values(g.extended_axes);
         out.joints.push_back(std::move(j));
+    };
+    for_each_entry(program, out, [&](const Visit& v) {
+        // most entries need nothing (a Cartesian point the edit made, no axis offsets): decided from
+        // the status alone, without the group
+        const EditStatus s = out.entries[v.entry].status;
+        if (s == EditStatus::Joint || (edited(s) && !o.axis_offsets.empty())) visit(v);
     });
     out.uframes_used.assign(uframes_used.begin(), uframes_used.end());
     out.utools_used.assign(utools_used.begin(), utools_used.end());

@@ -235,6 +235,19 @@ public:
     void finish() { out_.resize(static_cast<std::size_t>(p_ - out_.data())); }
 
     void put(char c) noexcept { *p_++ = c; }
+    /// A unit, "  mm" or " deg" (four characters: one store).
+    void unit(bool mm) noexcept {
+        std::memcpy(p_, mm ? "  mm" : " deg", 4);
+        p_ += 4;
+    }
+    /// A line end: "\r\n" and "\n" without a call to memcpy.
+    void line_end(std::string_view eol) noexcept {
+        if (eol.size() <= 2) {
+            for (char c : eol) *p_++ = c;
+        } else {
+            put(eol);
+        }
+    }
     void put(std::string_view s) noexcept {
         if (s.empty()) return;  // (a default string_view's data() is null, which memcpy must not get)
         std::memcpy(p_, s.data(), s.size());
@@ -265,7 +278,7 @@ public:
         } else {
             field(v.value, 10);
         }
-        put(v.unit == AxisUnit::Mm ? std::string_view("  mm") : std::string_view(" deg"));
+        unit(v.unit == AxisUnit::Mm);
     }
 
 private:
@@ -322,7 +335,7 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
     t.put("   GP");
     t.digit(static_cast<std::size_t>(g.group));
     t.put(':');
-    t.put(eol);
+    t.line_end(eol);
     t.put("\tUF : ");
     t.frame_number(g.uframe);
     t.put(", UT : ");
@@ -335,7 +348,7 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
         t.put(config);
         t.put("',");
     }
-    t.put(eol);
+    t.line_end(eol);
     // a group whose every value is "********" is written as controllers write it: no ',' after
     // "R = ******** deg" and "E1 = ********  mm" on the next line
     bool every_value_starred = all_stars;
@@ -357,22 +370,22 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
             } else {
                 t.field(v[k], 9);  // "X =   550.000": a blank, then 9 wide (widening beyond)
             }
-            t.put(k < 3 ? std::string_view("  mm") : std::string_view(" deg"));
+            t.unit(k < 3);
             if (k == 2) {
                 t.put(',');
-                t.put(eol);
+                t.line_end(eol);
             } else if (k < 5) {
                 t.put(',');
             }
         }
         if (!g.extended_axes.empty() && !every_value_starred) t.put(',');
-        t.put(eol);
+        t.line_end(eol);
     } else {
         for (std::size_t k = 0; k < g.joints.size(); ++k) {
             t.axis('J', k + 1, g.joints[k], all_stars || g.joints[k].untaught);
             const bool last = k + 1 == g.joints.size();
             if (!last || !g.extended_axes.empty()) t.put(',');
-            if (last || k % 3 == 2) t.put(eol);
+            if (last || k % 3 == 2) t.line_end(eol);
         }
     }
     for (std::size_t k = 0; k < g.extended_axes.size(); ++k) {
@@ -380,14 +393,14 @@ void write_group(std::string& out, const PositionGroup& g, std::string_view eol)
             t.put("\tE");  // "E1 = ********  mm"
             t.digit(k + 1);
             t.put(" = ********");
-            t.put(g.extended_axes[k].unit == AxisUnit::Mm ? std::string_view("  mm") : std::string_view(" deg"));
+            t.unit(g.extended_axes[k].unit == AxisUnit::Mm);
         } else {
             t.axis('E', k + 1, g.extended_axes[k], all_stars || g.extended_axes[k].untaught);
         }
         if (k + 1 < g.extended_axes.size()) {
             t.put(',');
         } else {
-            t.put(eol);
+            t.line_end(eol);
         }
     }
     t.finish();
