@@ -219,13 +219,23 @@ Xyzwpr Pose::xyzwpr_near(const Xyzwpr& reference) const {
         const double w0 = rad_to_deg(a.x), p0 = rad_to_deg(a.y), r0 = rad_to_deg(a.z);
         // the two branches, each angle on the reference's side of ±180
         const double wa = wrap_near(w0, reference.w), pa = wrap_near(p0, reference.p), ra = wrap_near(r0, reference.r);
-        const double wb = wrap_near(wrap_from_0_360(w0 + 180.0), reference.w),
-                     pb = wrap_near(wrap_from_0_360(180.0 - p0), reference.p),
-                     rb = wrap_near(wrap_from_0_360(r0 + 180.0), reference.r);
-        const bool b = gap_sum(wb, pb, rb, reference) < gap_sum(wa, pa, ra, reference);
-        v.w = b ? wb : wa;
-        v.p = b ? pb : pa;
-        v.r = b ? rb : ra;
+        const double gap_a = gap_sum(wa, pa, ra, reference);
+        v.w = wa;
+        v.p = pa;
+        v.r = ra;
+        // The other triple turns W and R by 180, so its gaps to the reference are 180 − those of
+        // this one: its sum is at least 360 − gap_a (up to rounding, ~1e-13). Below 170 it cannot
+        // be nearer, and is not computed (the common case: an edit turns a point by little).
+        if (!(gap_a < 170.0)) {
+            const double wb = wrap_near(wrap_from_0_360(w0 + 180.0), reference.w),
+                         pb = wrap_near(wrap_from_0_360(180.0 - p0), reference.p),
+                         rb = wrap_near(wrap_from_0_360(r0 + 180.0), reference.r);
+            if (gap_sum(wb, pb, rb, reference) < gap_a) {
+                v.w = wb;
+                v.p = pb;
+                v.r = rb;
+            }
+        }
     }
     // + 0.0 turns a −0.0 into +0.0
     v.w += 0.0;
