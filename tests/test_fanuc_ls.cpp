@@ -278,6 +278,14 @@ TEST(LsModel, MotionsOperandsOffsetsAndActiveFrames) {
     EXPECT_EQ(i4.uframe[0].state, ActiveFrame::State::Number);
     EXPECT_EQ(i4.uframe[0].number, 1);
     EXPECT_EQ(i4.uframe[0].set_at_line, prog.instructions[1].source_line);
+    // the setting instruction is named by its /MN line, its text read from there
+    EXPECT_EQ(i4.uframe[0].set_by_line, prog.instructions[1].first_mn_line);
+    EXPECT_EQ(set_by_text(prog, i4.uframe[0]), "UFRAME_NUM=1 ;");
+    EXPECT_EQ(set_by_text(prog, i4.utool[4]), "UTOOL_NUM=2 ;");
+    EXPECT_EQ(set_by_text(prog, prog.instructions[0].uframe[0]), "");  // NotSet
+    EXPECT_EQ(prog.instructions[0].uframe[0].set_by_line, ActiveFrame::npos);
+    EXPECT_EQ(instruction_text(prog, i4), prog.mn_lines[i4.first_mn_line].text.substr(5));
+    EXPECT_EQ(instruction_text(prog, prog.instructions[1]), "  UFRAME_NUM=1 ;");
     EXPECT_EQ(i4.utool[0].number, 2);
     EXPECT_EQ(i4.utool[4].number, 2);  // plain UTOOL_NUM applies to every group
 
@@ -479,7 +487,7 @@ TEST(LsModel, IncrementalIndirectAndConditionalFrames) {
     EXPECT_FALSE(prog.instructions[2].motion->incremental);
     const Instruction& i6 = prog.instructions[5];
     EXPECT_EQ(i6.uframe[0].state, ActiveFrame::State::Unknown);  // UFRAME_NUM=R[3]
-    EXPECT_EQ(i6.uframe[0].set_by, "UFRAME_NUM=R[3] ;");
+    EXPECT_EQ(set_by_text(prog, i6.uframe[0]), "UFRAME_NUM=R[3] ;");
     const Instruction& i8 = prog.instructions[7];
     EXPECT_EQ(i8.utool[0].state, ActiveFrame::State::Unknown);  // IF R[1]=1,UTOOL_NUM=4
     const MotionTarget& t = i8.motion->targets.at(0);

@@ -400,7 +400,7 @@ TEST(LsRead, MnPrintedWithoutLineNumbers) {
     EXPECT_EQ(j1.uframe[0].state, ActiveFrame::State::Number);
     EXPECT_EQ(j1.uframe[0].number, 4);
     EXPECT_EQ(j1.utool[0].number, 2);
-    EXPECT_EQ(j1.uframe[0].set_by, "UFRAME_NUM=4 ;");
+    EXPECT_EQ(set_by_text(prog, j1.uframe[0]), "UFRAME_NUM=4 ;");
     const Instruction& l2 = prog.instructions[7];
     ASSERT_TRUE(l2.motion.has_value());
     ASSERT_EQ(l2.motion->targets.at(0).offsets.size(), 1u);
@@ -430,6 +430,37 @@ TEST(LsRead, MnPrintedWithoutLineNumbers) {
 }
 
 // ---- damaged files ------------------------------------------------------------------------------
+
+TEST(LsRead, ActiveFramesNameTheLineThatSetThem) {
+    // a frame set in a motion's point logic counts from that line on; the text of the setting
+    // line is read from /MN (not copied into every instruction after it)
+    const std::string text =
+        "/PROG  T\n/ATTR\n/MN\n   1:  UFRAME_NUM=3 ;\n   2:J P[1] 100% FINE    ;\n      1:  UTOOL_NUM[GP1]=4 ;\n"
+        "       ------ ;\n   3:  IF R[1]=1,UFRAME_NUM=5 ;\n   4:L P[1] 100mm/sec FINE    ;\n/POS\n/END\n";
+    const Program prog = parse_ls(text, "f.ls");
+    ASSERT_EQ(prog.instructions.size(), 4u);
+    const Instruction& j2 = prog.instructions[1];
+    EXPECT_EQ(j2.uframe[0].state, ActiveFrame::State::Number);
+    EXPECT_EQ(j2.uframe[0].set_by_line, 1u);
+    EXPECT_EQ(j2.uframe[0].set_at_line, 4u);
+    EXPECT_EQ(set_by_text(prog, j2.uframe[0]), "UFRAME_NUM=3 ;");
+    EXPECT_EQ(j2.utool[0].state, ActiveFrame::State::NotSet);  // set by its own point logic: after it
+    const Instruction& i3 = prog.instructions[2];
+    EXPECT_EQ(i3.utool[0].number, 4);
+    EXPECT_EQ(i3.utool[0].set_by_line, 3u);
+    EXPECT_EQ(i3.utool[0].set_at_line, 6u);
+    EXPECT_EQ(set_by_text(prog, i3.utool[0]), "UTOOL_NUM[GP1]=4 ;");
+    EXPECT_EQ(i3.utool[1].state, ActiveFrame::State::NotSet);  // [GP1] only
+    const Instruction& l4 = prog.instructions[3];
+    EXPECT_EQ(l4.uframe[0].state, ActiveFrame::State::Unknown);
+    EXPECT_EQ(set_by_text(prog, l4.uframe[0]), "IF R[1]=1,UFRAME_NUM=5 ;");
+    EXPECT_EQ(instruction_text(prog, l4), "L P[1] 100mm/sec FINE    ;");
+    // a copy reads its own lines; an index beyond the lines gives no text
+    Program copy = prog;
+    copy.mn_lines.resize(2);
+    EXPECT_EQ(set_by_text(copy, l4.uframe[0]), "");
+    EXPECT_EQ(instruction_text(copy, l4), "");
+}
 
 TEST(LsReadErrors, DamagedFilesAreRefusedWithTheirCause) {
     struct Case {

@@ -333,14 +333,17 @@ json to_json(const fanuc::EditReport& r, const fanuc::Program& program) {
     return j;
 }
 
-json to_json(const fanuc::ActiveFrame& f) {
+json to_json(const fanuc::ActiveFrame& f, const fanuc::Program& program) {
     switch (f.state) {
         case fanuc::ActiveFrame::State::NotSet: return {{"state", "not_set"}};
         case fanuc::ActiveFrame::State::Number:
-            return {
-                {"state", "number"}, {"number", f.number}, {"set_at_line", f.set_at_line}, {"set_by", utf8(f.set_by)}};
+            return {{"state", "number"},
+                    {"number", f.number},
+                    {"set_at_line", f.set_at_line},
+                    {"set_by", utf8(fanuc::set_by_text(program, f))}};
         case fanuc::ActiveFrame::State::Unknown:
-            return {{"state", "unknown"}, {"set_at_line", f.set_at_line}, {"set_by", utf8(f.set_by)}};
+            return {
+                {"state", "unknown"}, {"set_at_line", f.set_at_line}, {"set_by", utf8(fanuc::set_by_text(program, f))}};
     }
     return nullptr;
 }
@@ -390,13 +393,14 @@ json to_json(const fanuc::MotionTarget& t) {
             {"offsets", offsets}};
 }
 
-json to_json(const fanuc::Instruction& ins, const std::vector<int>& groups) {
+json to_json(const fanuc::Instruction& ins, const fanuc::Program& program, const std::vector<int>& groups) {
     json targets = json::array();
     for (const auto& t : ins.motion->targets) targets.push_back(to_json(t));
     json frames = json::object();
     for (int g : groups) {
         const auto gi = static_cast<std::size_t>(g - 1);
-        frames["GP" + std::to_string(g)] = {{"uframe", to_json(ins.uframe[gi])}, {"utool", to_json(ins.utool[gi])}};
+        frames["GP" + std::to_string(g)] = {{"uframe", to_json(ins.uframe[gi], program)},
+                                            {"utool", to_json(ins.utool[gi], program)}};
     }
     return {{"line", ins.source_line},
             {"number", ins.number ? json(*ins.number) : json(nullptr)},

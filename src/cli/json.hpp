@@ -120,7 +120,7 @@ void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc
 
 /// {"state": "not_set"}, {"state": "number", "number", "set_at_line", "set_by"} or
 /// {"state": "unknown", "set_at_line", "set_by"}.
-[[nodiscard]] json to_json(const fanuc::ActiveFrame& f);
+[[nodiscard]] json to_json(const fanuc::ActiveFrame& f, const fanuc::Program& program);
 
 /// {"group", "representation", "taught", "uframe", "utool", "line"} and, as they apply, "config",
 /// "xyzwpr", "joints", "extended_axes" ([{"value", "unit"}]), "name_prefix".
@@ -134,7 +134,8 @@ void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc
 
 /// A motion line: {"line", "number", "type", "incremental", "targets", "active_frames": {"GPn":
 /// {"uframe", "utool"}}} for the motion groups `groups`. `ins` must be a motion.
-[[nodiscard]] json to_json(const fanuc::Instruction& ins, const std::vector<int>& groups);
+[[nodiscard]] json to_json(const fanuc::Instruction& ins, const fanuc::Program& program,
+                           const std::vector<int>& groups);
 
 /// {"line", "point", "group", "frame": "uframe" or "utool", "point_frame", "active_frame"}.
 [[nodiscard]] json to_json(const fanuc::FrameMismatch& m, const fanuc::Program& program);

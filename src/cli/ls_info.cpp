@@ -296,7 +296,7 @@ json info_json(const InfoOptions& o, const Program& prog, const fanuc::ProgramSu
     j["positions"] = std::move(jp);
     json jm = json::array();
     for (const auto& ins : prog.instructions) {
-        if (ins.motion) jm.push_back(to_json(ins, group_numbers));
+        if (ins.motion) jm.push_back(to_json(ins, prog, group_numbers));
     }
     j["motion_lines"] = std::move(jm);
     json jmm = json::array();
@@ -359,8 +359,9 @@ void run_info(const InfoOptions& o) {
             for (const auto* f : {&ins.uframe[gi], &ins.utool[gi]}) {
                 if (f->state == fanuc::ActiveFrame::State::NotSet) continue;
                 // every instruction after a UFRAME_NUM= names it: insert once, copy only a change
-                const auto [it, inserted] = frame_settings.try_emplace(f->set_at_line, f->set_by);
-                if (!inserted && it->second != f->set_by) it->second = f->set_by;
+                const std::string_view set_by = fanuc::set_by_text(prog, *f);
+                const auto [it, inserted] = frame_settings.try_emplace(f->set_at_line, set_by);
+                if (!inserted && it->second != set_by) it->second = set_by;
             }
         }
     }

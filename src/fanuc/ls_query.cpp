@@ -165,6 +165,27 @@ std::vector<FrameMismatch> find_frame_mismatches(const Program& program) {
     return out;
 }
 
+namespace {
+
+/// The content of an /MN line after its first ':' ("" without one).
+std::string_view mn_content(const Program& program, std::size_t mn_line) noexcept {
+    if (mn_line >= program.mn_lines.size()) return {};
+    const std::string_view t = program.mn_lines[mn_line].text;
+    const std::size_t colon = t.find(':');
+    return colon == std::string_view::npos ? std::string_view() : t.substr(colon + 1);
+}
+
+}  // namespace
+
+std::string_view instruction_text(const Program& program, const Instruction& instruction) noexcept {
+    return mn_content(program, instruction.first_mn_line);
+}
+
+std::string_view set_by_text(const Program& program, const ActiveFrame& frame) noexcept {
+    if (frame.state == ActiveFrame::State::NotSet) return {};
+    return ls_internal::trim(mn_content(program, frame.set_by_line));
+}
+
 std::vector<int> incremental_points(const Program& program) {
     std::vector<int> out;
     for (const auto& ins : program.instructions) {

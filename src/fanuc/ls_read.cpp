@@ -260,6 +260,12 @@ void parse_attributes(Program& prog) {
 
 // ---- /MN -------------------------------------------------------------------------------------
 
+/// The /MN line of a frame-setting instruction: what ActiveFrame records of it.
+struct FrameSetter {
+    std::size_t mn_line = 0;      ///< index into Program::mn_lines
+    std::size_t source_line = 0;  ///< 1-based line in the file
+};
+
 struct Frames {
     std::array<ActiveFrame, max_motion_groups> uframe{};
     std::array<ActiveFrame, max_motion_groups> utool{};
@@ -318,7 +324,7 @@ public:
                     line.number = number;
                     line.instruction = current;
                     ++prog_.instructions[current].mn_line_count;
-                    apply_frame_instruction(t.substr(j + 1), line.source_line);
+                    apply_frame_instruction(t.substr(j + 1), li);
                     continue;
                 }
                 in_point_logic = false;
@@ -389,7 +395,6 @@ private:
         ins.number = number;
         ins.first_mn_line = li;
         ins.source_line = line.source_line;
-        ins.text = std::string(t.substr(colon + 1));
         ins.uframe = frames_.uframe;
         ins.utool = frames_.utool;
         const std::size_t index = prog_.instructions.size() - 1;
@@ -397,7 +402,7 @@ private:
         line.number = number;
         line.instruction = index;
         const std::string_view content = t.substr(colon + 1);
-        if (!parse_motion_start(content, li, colon + 2)) apply_frame_instruction(content, line.source_line);
+        if (!parse_motion_start(content, li, colon + 2)) apply_frame_instruction(content, li);
         return index;
     }
 
@@ -508,32 +513,34 @@ private:
     }
 
     /// Applies UFRAME_NUM / UTOOL_NUM (and localised names) found in an instruction's content.
-    void apply_frame_instruction(std::string_view content, std::size_t source_line) {
+    /// `li`: the index of its line in Program::mn_lines (what ActiveFrame::set_by_line names).
+    void apply_frame_instruction(std::string_view content, std::size_t li) {
+        const FrameSetter by{li, prog_.mn_lines[li].source_line};
         const std::string_view t = trim(content);
         if (t.empty() || t.front() == '!' || t.substr(0, 2) == "//") return;  // remarks, commented-out lines
         static constexpr std::string_view uf_names[] = {"UFRAME_NUM", "BENUTZER_NUM"};
         static constexpr std::string_view ut_names[] = {"UTOOL_NUM", "WKZ_NUM", "WERKZEUG_NUM"};
-        for (auto n : uf_names) apply_assignment(t, n, frames_.uframe, source_line);
-        for (auto n : ut_names) apply_assignment(t, n, frames_.utool, source_line);
+        for (auto n : uf_names) apply_assignment(t, n, frames_.uframe, by);
+        for (auto n : ut_names) apply_assignment(t, n, frames_.utool, by);
         // System-variable forms select frames too; their value is not tracked here.
-        if (t.find("$MNUFRAMENUM") != std::string_view::npos) set_unknown(frames_.uframe, {}, t, source_line);
-        if (t.find("$MNUTOOLNUM") != std::string_view::npos) set_unknown(frames_.utool, {}, t, source_line);
+        if (t.find("$MNUFRAMENUM") != std::string_view::npos) set_unknown(frames_.uframe, {}, by);
+        if (t.find("$MNUTOOLNUM") != std::string_view::npos) set_unknown(frames_.utool, {}, by);
     }
 
     static void set_unknown(std::array<ActiveFrame, max_motion_groups>& frames, std::optional<int> group,
-                            std::string_view text, std::size_t line) {
+                            const FrameSetter& by) {
         for (int g = 1; g <= max_motion_groups; ++g) {
             if (group && *group != g) continue;
             ActiveFrame& f = frames[static_cast<std::size_t>(g - 1)];
             f.state = ActiveFrame::State::Unknown;
             f.number = 0;
-            f.set_by = std::string(text);
-            f.set_at_line = line;
+            f.set_by_line = by.mn_line;
+            f.set_at_line = by.source_line;
         }
     }
 
     static void apply_assignment(std::string_view t, std::string_view keyword,
-                                 std::array<ActiveFrame, max_motion_groups>& frames, std::size_t line) {
+                                 std::array<ActiveFrame, max_motion_groups>& frames, const FrameSetter& by) {
         std::size_t at = 0;
         while ((at = t.find(keyword, at)) != std::string_view::npos) {
             const bool word_start = at == 0 || !(is_word(t[at - 1]) || t[at - 1] == '$');
@@ -567,11 +574,11 @@ private:
                     ActiveFrame& f = frames[static_cast<std::size_t>(g - 1)];
                     f.state = ActiveFrame::State::Number;
                     f.number = *literal;
-                    f.set_by = std::string(t);
-                    f.set_at_line = line;
+                    f.set_by_line = by.mn_line;
+                    f.set_at_line = by.source_line;
                 }
             } else {
-                set_unknown(frames, group, t, line);
+                set_unknown(frames, group, by);
             }
         }
     }

@@ -283,7 +283,7 @@ void bind_core_ls(py::module_& parent) {
             "instructions",
             [](const Program& p) {
                 std::vector<std::string> v;
-                for (const auto& i : p.instructions) v.push_back(i.text);
+                for (const auto& i : p.instructions) v.emplace_back(instruction_text(p, i));
                 return v;
             },
             "The text of each /MN instruction after 'n:', as found (bytes decoded as UTF-8 with replacement).")

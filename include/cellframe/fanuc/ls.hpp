@@ -124,26 +124,31 @@ struct Motion {
     bool remote_tcp = false;   ///< "RTCP": remote TCP motion
 };
 
-/// Which frame number is in effect for a motion group at an instruction.
+/// Which frame number is in effect for a motion group at an instruction. Small (24 bytes: every
+/// instruction holds ten): the text of the instruction that set it is not copied into each one
+/// but read from its /MN line by set_by_text(program, frame).
 struct ActiveFrame {
-    enum class State {
+    enum class State : std::uint8_t {
         NotSet,   ///< no instruction above sets it: the number active when the program starts
         Number,   ///< set to a literal number: `number`
         Unknown,  ///< set from a register or conditionally (IF ...,UFRAME_NUM=...): not known statically
     };
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
     State state = State::NotSet;
-    int number = 0;               ///< the number when state == Number
-    std::string set_by;           ///< content of the instruction that set it, e.g. "UFRAME_NUM=1 ;"
-    std::size_t set_at_line = 0;  ///< 1-based source line of that instruction (0 when NotSet)
+    int number = 0;  ///< the number when state == Number
+    /// Index into Program::mn_lines of the line that set it (an instruction's numbered line or a
+    /// point-logic line); npos when NotSet. Its content: set_by_text(program, frame).
+    std::size_t set_by_line = npos;
+    std::size_t set_at_line = 0;  ///< 1-based source line of that line (0 when NotSet)
 };
 
 /// One program instruction: its numbered line and the continuation / point-logic lines after it.
+/// The content after "n:" is that of its line: instruction_text(program, instruction).
 struct Instruction {
     std::optional<int> number;      ///< the line number as written ("  12:")
     std::size_t first_mn_line = 0;  ///< index into Program::mn_lines of its numbered line
     std::size_t mn_line_count = 1;  ///< its lines: numbered, continuation, point logic
     std::size_t source_line = 0;    ///< 1-based line in the file of the numbered line
-    std::string text;               ///< content of the numbered line after "n:", as found
     std::optional<Motion> motion;   ///< set for J/L/C/A motion instructions
     /// UFRAME_NUM / UTOOL_NUM in effect for GP1..GP5 when this instruction runs, set by the
     /// instructions above it in textual order (jumps, calls and branches are not followed).
@@ -439,6 +444,14 @@ struct FrameMismatch {
 /// whose taught UF/UT differ from the statically known active UFRAME_NUM / UTOOL_NUM (only
 /// ActiveFrame::State::Number is compared).
 [[nodiscard]] std::vector<FrameMismatch> find_frame_mismatches(const Program& program);
+
+/// The content of an instruction's numbered line after "n:" (after the line's first ':'), as
+/// found, e.g. "L P[1] 100mm/sec FINE    ;"; "" when its line is not in the program.
+[[nodiscard]] std::string_view instruction_text(const Program& program, const Instruction& instruction) noexcept;
+
+/// The content of the /MN line that set `frame` (after its first ':', blanks trimmed), e.g.
+/// "UFRAME_NUM=1 ;" or "IF R[1]=1,UTOOL_NUM=4 ;"; "" when NotSet or the line is not in the program.
+[[nodiscard]] std::string_view set_by_text(const Program& program, const ActiveFrame& frame) noexcept;
 
 /// Point numbers used by INC (incremental) motions: their values are increments, not poses.
 [[nodiscard]] std::vector<int> incremental_points(const Program& program);
