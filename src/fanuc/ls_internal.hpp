@@ -15,7 +15,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,20 +60,25 @@ inline std::string_view trim_right(std::string_view s) noexcept {
 
 // ---- numbers (ls_scan) -------------------------------------------------------------------------
 
-/// Parses a non-negative decimal integer (no sign); nullopt when `s` is not one or overflows.
+/// Parses a non-negative decimal integer (no sign); nullopt when `s` is not one or overflows an
+/// int (the result of std::from_chars, digit by digit: this runs for every number of /MN and /POS).
 inline std::optional<int> parse_uint(std::string_view s) noexcept {
     if (s.empty()) return std::nullopt;
+    long long v = 0;
     for (char c : s) {
         if (!is_digit(c)) return std::nullopt;
+        v = v * 10 + (c - '0');
+        if (v > std::numeric_limits<int>::max()) return std::nullopt;
     }
-    int v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
-    return v;
+    return static_cast<int>(v);
 }
 
 /// Parses a /POS value: an optional sign, digits with at most one '.', no exponent ("550.000",
 /// "-.063", "12"). False (and `out` untouched) for anything else or a value that overflows.
+///
+/// The digits form an integer m and k of them follow the '.': the value is m / 10^k. When m is
+/// below 2^53 and k at most 22 both are exact doubles and the division is correctly rounded, so the
+/// result is the double nearest the decimal, as std::from_chars gives it (which the rest uses).
 inline bool parse_number(std::string_view s, double& out) noexcept {
     if (s.empty()) return false;
     bool neg = false;
@@ -79,21 +86,30 @@ inline bool parse_number(std::string_view s, double& out) noexcept {
         neg = s.front() == '-';
         s.remove_prefix(1);
     }
-    bool digit = false;
     bool dot = false;
+    std::size_t digits = 0;
+    std::size_t fraction = 0;
+    std::uint64_t m = 0;
     for (char ch : s) {
         if (is_digit(ch)) {
-            digit = true;
+            if (++digits <= 19) m = m * 10 + static_cast<std::uint64_t>(ch - '0');
+            if (dot) ++fraction;
         } else if (ch == '.' && !dot) {
             dot = true;
         } else {
             return false;
         }
     }
-    if (!digit) return false;
+    if (digits == 0) return false;
+    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     double v = 0.0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
-    if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return false;
+    if (digits <= 19 && m <= (std::uint64_t{1} << 53) && fraction <= 22) {
+        v = static_cast<double>(m) / pow10[fraction];
+    } else {
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
+        if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return false;
+    }
     out = neg ? -v : v;
     return true;
 }
@@ -208,9 +224,32 @@ public:
     void skip_blanks() noexcept {
         while (pos_ < end_ && is_blank(src_[pos_])) ++pos_;
     }
+    /// Blanks and line ends (counted as advance() counts them).
     void skip_ws() noexcept {
-        while (pos_ < end_ && is_ws(src_[pos_])) advance();
+        while (pos_ < end_) {
+            const char c = src_[pos_];
+            if (is_blank(c)) {
+                ++pos_;
+            } else if (c == '\n' || c == '\r') {
+                ++pos_;
+                if (c == '\r' && pos_ < end_ && src_[pos_] == '\n') ++pos_;
+                ++line_;
+                line_start_ = pos_;
+            } else {
+                return;
+            }
+        }
     }
+    /// The number of bytes from the cursor for which `pred` holds (it must be false for line ends
+    /// and '\0'), to pass to skip_in_line.
+    template <class Pred>
+    [[nodiscard]] std::size_t span(Pred pred) const noexcept {
+        std::size_t p = pos_;
+        while (p < end_ && pred(src_[p])) ++p;
+        return p - pos_;
+    }
+    /// Moves over `n` bytes of the current line (none of them a line end).
+    void skip_in_line(std::size_t n) noexcept { pos_ += n; }
     /// Consumes trailing blanks and one line end when only blanks remain on the line.
     void finish_line() noexcept {
         std::size_t p = pos_;

@@ -38,12 +38,12 @@ namespace {
 
 TextLine to_text_line(const RawLine& l) { return TextLine{std::string(l.text), std::string(l.eol), l.number}; }
 
-MnLine to_mn_line(const RawLine& l) {
-    MnLine m;
-    m.text = std::string(l.text);
-    m.eol = std::string(l.eol);
+/// Appends the /MN line `l` (built in place: ~100 bytes each, one per instruction).
+void push_mn_line(std::vector<MnLine>& lines, const RawLine& l) {
+    MnLine& m = lines.emplace_back();
+    m.text.assign(l.text);
+    m.eol.assign(l.eol);
     m.source_line = l.number;
-    return m;
 }
 
 // ---- sections --------------------------------------------------------------------------------
@@ -287,7 +287,7 @@ void split_operand(std::string_view inside, std::optional<int>& index, std::opti
     while (j < s.size() && is_digit(s[j])) ++j;
     if (j > 0 && (j == s.size() || s[j] == ':')) {
         index = parse_uint(s.substr(0, j));
-        if (j < s.size()) comment = std::string(s.substr(j + 1));
+        if (j < s.size()) comment.assign(s.substr(j + 1));
     } else {
         index = std::nullopt;  // indirect: PR[R[3]], PR[AR[1]]
     }
@@ -314,9 +314,10 @@ public:
             while (i < t.size() && is_blank(t[i])) ++i;
             std::size_t j = i;
             while (j < t.size() && is_digit(t[j])) ++j;
-            const bool numbered = j > i && j < t.size() && t[j] == ':' && parse_uint(t.substr(i, j - i)).has_value();
+            const std::optional<int> numbered =
+                j > i && j < t.size() && t[j] == ':' ? parse_uint(t.substr(i, j - i)) : std::nullopt;
             if (numbered) {
-                const int number = *parse_uint(t.substr(i, j - i));
+                const int number = *numbered;
                 const bool has_motion = current != MnLine::npos && prog_.instructions[current].motion.has_value();
                 if (has_motion && j >= current_colon + 2) {
                     in_point_logic = true;
@@ -421,11 +422,9 @@ private:
         while (i < content.size() && is_blank(content[i])) ++i;
         const std::string_view rest = content.substr(i);
         if (!(rest.substr(0, 2) == "P[" || rest.substr(0, 3) == "PR[")) return false;
-        Motion m;
+        Motion& m = prog_.instructions.back().motion.emplace();
         m.type = static_cast<MotionType>(type);
-        Instruction& ins = prog_.instructions.back();
         parse_target(content, i, li, col0, m);
-        ins.motion = std::move(m);
         return true;
     }
 
@@ -442,8 +441,6 @@ private:
 
     /// content[i] starts "P[" or "PR[": parses the operand and the options after it.
     void parse_target(std::string_view content, std::size_t i, std::size_t li, std::size_t col0, Motion& m) {
-        MotionTarget target;
-        target.mn_line = li;
         const bool reg = content[i + 1] == 'R';
         const std::size_t open = i + (reg ? 2 : 1);
         const std::size_t close = matching_bracket(content, open);
@@ -451,12 +448,13 @@ private:
             parse_fail(name_, prog_.mn_lines[li].source_line, col0 + open, "']' closing the position operand",
                        "the end of the line", "the motion's P[...] or PR[...] is not closed");
         }
+        MotionTarget& target = m.targets.emplace_back();
+        target.mn_line = li;
         target.position.kind = reg ? PositionRef::Kind::Register : PositionRef::Kind::Point;
-        target.position.text = std::string(content.substr(i, close + 1 - i));
+        target.position.text.assign(content.substr(i, close + 1 - i));
         split_operand(content.substr(open + 1, close - open - 1), target.position.index, target.position.group,
                       target.position.comment);
-        m.targets.push_back(std::move(target));
-        parse_options(content, close + 1, m, m.targets.back());
+        parse_options(content, close + 1, m, target);
     }
 
     /// Scans content[from..] outside brackets for Offset / Tool_Offset / VOFFSET / INC / RTCP.
@@ -479,6 +477,9 @@ private:
             while (j < s.size() && is_word(s[j])) ++j;
             const std::string_view word = s.substr(i, j - i);
             i = j;
+            // only words of the lengths of the five options are compared ("mm", "sec", "CNT100", "FINE" are not)
+            const std::size_t n = word.size();
+            if (n != 3 && n != 4 && n != 6 && n != 7 && n != 11) continue;
             std::optional<MotionOffset::Kind> kind;
             if (iequals(word, "Offset")) kind = MotionOffset::Kind::Offset;
             if (iequals(word, "Tool_Offset")) kind = MotionOffset::Kind::ToolOffset;
@@ -597,14 +598,14 @@ public:
               std::string_view name, bool unterminated)
         : prog_(prog), c_(src, begin, end, first_line, name), pos_line_(first_line - 1), unterminated_(unterminated) {}
 
-    void run() {
+    /// Parses /POS; returns the line number where it ends (that of its /END line).
+    std::size_t run() {
         std::size_t piece_start = c_.pos();
         // every position has one "};": reserving for that many saves moving them as the vector grows
         std::size_t blocks = 0;
         for (std::size_t k = c_.find("};", piece_start); k != std::string_view::npos; k = c_.find("};", k + 2))
             ++blocks;
         prog_.positions.reserve(blocks);
-        seen_.reserve(blocks);
         while (true) {
             c_.skip_ws();
             if (c_.at_end()) break;
@@ -614,8 +615,9 @@ public:
             }
             if (c_.peek() == '/') fail_header_in_pos();
             const std::size_t block_start = std::max(c_.line_start(), piece_start);
-            Position p;
-            p.leading_raw = std::string(c_.slice(piece_start, block_start));
+            // built in place (a Position is ~220 bytes); only the complete ones count in messages
+            Position& p = prog_.positions.emplace_back();
+            p.leading_raw.assign(c_.slice(piece_start, block_start));
             p.source_line = c_.line();
             try {
                 parse_point(p, block_start);
@@ -629,10 +631,11 @@ public:
                 throw;
             }
             piece_start = c_.pos();
-            prog_.positions.push_back(std::move(p));
+            complete_ = prog_.positions.size();
         }
         if (unterminated_) fail_cut_after();
-        prog_.pos_trailing_raw = std::string(c_.slice(piece_start, c_.pos()));
+        prog_.pos_trailing_raw.assign(c_.slice(piece_start, c_.pos()));
+        return c_.line();
     }
 
 private:
@@ -643,9 +646,9 @@ private:
     }
 
     std::string last_complete_point() const {
-        if (prog_.positions.empty()) return "there is no complete point before it";
-        return detail::message("the last complete point is P[", prog_.positions.back().number, "] (line ",
-                               prog_.positions.back().source_line, ")");
+        if (complete_ == 0) return "there is no complete point before it";
+        const Position& last = prog_.positions[complete_ - 1];
+        return detail::message("the last complete point is P[", last.number, "] (line ", last.source_line, ")");
     }
 
     [[noreturn]] void fail_cut_inside(const Position& p) const {
@@ -701,19 +704,13 @@ private:
         header_done_ = false;
         parse_header(p);
         header_done_ = true;
-        if (auto [it, inserted] = seen_.emplace(p.number, p.source_line); !inserted) {
-            c_.fail_cause_at(
-                p.source_line, 1,
-                detail::message("P[", p.number, "] is defined twice, at lines ", it->second, " and ", p.source_line,
-                                ": a controller writes each point once (the file was merged or edited "
-                                "by hand); give one of them another number, and its motions too"));
-        }
+        check_defined_once(p);
         p.original_number = p.number;
         p.original_comment = p.comment;
         // header ends at the first group (or the closing brace)
         c_.skip_ws();
         std::size_t header_end = std::max(c_.line_start(), after_brace_);
-        p.header_raw = std::string(c_.slice(block_start, header_end));
+        p.header_raw.assign(c_.slice(block_start, header_end));
         std::size_t group_start = header_end;
         while (true) {
             c_.skip_ws();
@@ -727,19 +724,43 @@ private:
             if (!(upper(c_.peek()) == 'G' && upper(c_.peek(1)) == 'P')) {
                 c_.fail("'GP<n>:' starting a motion group, or '};' closing P[" + std::to_string(p.number) + "]");
             }
-            PositionGroup g = parse_group(p);
+            PositionGroup& g = p.groups.emplace_back();  // in place: a PositionGroup is ~450 bytes
+            parse_group(p, g);
             c_.skip_ws();
             const std::size_t group_end = std::max(c_.line_start(), last_token_end_);
-            g.raw = std::string(c_.slice(group_start, group_end));
+            g.raw.assign(c_.slice(group_start, group_end));
             group_start = group_end;
-            p.groups.push_back(std::move(g));
         }
         // footer "};"
         c_.advance();  // '}'
         c_.skip_ws();
         if (!c_.accept(';')) c_.fail("';' after '}' closing P[" + std::to_string(p.number) + "]");
         c_.finish_line();
-        p.footer_raw = std::string(c_.slice(group_start, c_.pos()));
+        p.footer_raw.assign(c_.slice(group_start, c_.pos()));
+    }
+
+    /// Refuses a point number defined twice. Controllers write the points in ascending order, and a
+    /// number above every one before cannot repeat one: the numbers are indexed (a hash map) only
+    /// from the first point that is not above all before it.
+    void check_defined_once(const Position& p) {
+        if (!indexed_ && p.number > max_number_) {
+            max_number_ = p.number;
+            return;
+        }
+        if (!indexed_) {
+            seen_.reserve(2 * complete_ + 16);
+            for (std::size_t k = 0; k < complete_; ++k) {
+                seen_.emplace(prog_.positions[k].number, prog_.positions[k].source_line);
+            }
+            indexed_ = true;
+        }
+        if (auto [it, inserted] = seen_.emplace(p.number, p.source_line); !inserted) {
+            c_.fail_cause_at(
+                p.source_line, 1,
+                detail::message("P[", p.number, "] is defined twice, at lines ", it->second, " and ", p.source_line,
+                                ": a controller writes each point once (the file was merged or edited "
+                                "by hand); give one of them another number, and its motions too"));
+        }
     }
 
     void parse_header(Position& p) {
@@ -749,7 +770,7 @@ private:
         c_.skip_blanks();
         const std::size_t num_col = c_.column();
         const std::size_t a = c_.pos();
-        while (is_digit(c_.peek())) c_.advance();
+        c_.skip_in_line(c_.span(is_digit));
         const auto number = parse_uint(c_.slice(a, c_.pos()));
         if (!number || *number < 1) {
             c_.fail_at(c_.line(), num_col, "a point number (1 or more)",
@@ -763,12 +784,12 @@ private:
                 const std::size_t s = c_.pos();
                 while (!c_.at_end() && c_.peek() != '"' && c_.peek() != '\r' && c_.peek() != '\n') c_.advance();
                 if (c_.peek() != '"') c_.fail("'\"' closing the comment of P[" + std::to_string(p.number) + "]");
-                p.comment = std::string(c_.slice(s, c_.pos()));
+                p.comment.emplace(c_.slice(s, c_.pos()));
                 c_.advance();
             } else {
                 const std::size_t s = c_.pos();
                 while (!c_.at_end() && c_.peek() != ']' && c_.peek() != '\r' && c_.peek() != '\n') c_.advance();
-                p.comment = std::string(trim_right(c_.slice(s, c_.pos())));
+                p.comment.emplace(trim_right(c_.slice(s, c_.pos())));
             }
             c_.skip_blanks();
         }
@@ -786,7 +807,7 @@ private:
         }
         const std::size_t col = c_.column();
         const std::size_t a = c_.pos();
-        while (is_digit(c_.peek())) c_.advance();
+        c_.skip_in_line(c_.span(is_digit));
         const auto v = parse_uint(c_.slice(a, c_.pos()));
         if (!v) {
             c_.fail_at(c_.line(), col, detail::message("a ", which, " number or F"),
@@ -805,21 +826,22 @@ private:
         }
     }
 
-    PositionGroup parse_group(const Position& p) {
-        PositionGroup g;
+    /// Parses the group at the cursor into `g`, the last of p.groups.
+    void parse_group(const Position& p, PositionGroup& g) {
         g.source_line = c_.line();
         c_.advance();  // G
         c_.advance();  // P
         const std::size_t col = c_.column();
         const std::size_t a = c_.pos();
-        while (is_digit(c_.peek())) c_.advance();
+        c_.skip_in_line(c_.span(is_digit));
         const auto gp = parse_uint(c_.slice(a, c_.pos()));
         if (!gp || *gp < 1 || *gp > max_motion_groups) {
             c_.fail_at(c_.line(), col, "a group number 1..5 after GP",
                        a == c_.pos() ? c_.found() : quote_excerpt(c_.slice(a, c_.pos())));
         }
         g.group = *gp;
-        if (p.group(g.group) != nullptr) {
+        if (std::any_of(p.groups.begin(), p.groups.end() - 1,
+                        [&](const PositionGroup& other) { return other.group == g.group; })) {
             c_.fail_at(c_.line(), col, "each group once per position", detail::message("GP", g.group, " again"),
                        detail::message("P[", p.number, "] lists GP", g.group, " twice"));
         }
@@ -852,17 +874,12 @@ private:
                 c_.skip_blanks();
                 c_.expect('\'', "''' opening the CONFIG text");
                 const std::size_t s = c_.pos();
-                while (!c_.at_end() && c_.peek() != '\'' && c_.peek() != '\r' && c_.peek() != '\n') c_.advance();
+                c_.skip_in_line(c_.span([](char ch) { return ch != '\'' && ch != '\r' && ch != '\n'; }));
                 if (c_.peek() != '\'') c_.fail("''' closing the CONFIG text");
-                g.config_keyword = std::string(kw);
-                g.config_text = std::string(c_.slice(s, c_.pos()));
+                if (kw != g.config_keyword) g.config_keyword.assign(kw);
+                g.config_text.assign(c_.slice(s, c_.pos()));
                 g.has_config = true;
-                try {
-                    g.config = Config::parse(g.config_text);
-                    g.config_parsed = true;
-                } catch (const Error&) {
-                    g.config_parsed = false;  // kept and written as found
-                }
+                parse_config(g);
                 c_.advance();
                 c_.skip_blanks();
                 last_token_end_ = c_.pos();
@@ -874,7 +891,29 @@ private:
         parse_values(p, g);
         g.taught = g.taught && g.uframe.has_value() && g.utool.has_value();
         g.original = static_cast<const GroupValues&>(g);
-        return g;
+    }
+
+    /// g.config and g.config_parsed from g.config_text. A program has few distinct CONFIG texts
+    /// ("N U T, 0, 0, 0" in most points): the last ones parsed are kept, so most points only compare.
+    void parse_config(PositionGroup& g) {
+        for (const ParsedConfig& c : configs_) {
+            if (c.used && c.text == g.config_text) {
+                g.config = c.config;
+                g.config_parsed = c.parsed;
+                return;
+            }
+        }
+        try {
+            g.config = Config::parse(g.config_text);
+            g.config_parsed = true;
+        } catch (const Error&) {
+            g.config_parsed = false;  // kept and written as found
+        }
+        ParsedConfig& slot = configs_[next_config_++ % configs_.size()];
+        slot.text = g.config_text;
+        slot.config = g.config;
+        slot.parsed = g.config_parsed;
+        slot.used = true;
     }
 
     void parse_values(const Position& p, PositionGroup& g) {
@@ -949,11 +988,12 @@ private:
             bool untaught = false;
             std::string_view value_text;
             if (c_.peek() == '*') {
-                while (c_.peek() == '*') c_.advance();
+                c_.skip_in_line(c_.span([](char ch) { return ch == '*'; }));
                 untaught = true;
             } else {
                 const std::size_t a = c_.pos();
-                while (is_digit(c_.peek()) || c_.peek() == '.' || c_.peek() == '-' || c_.peek() == '+') c_.advance();
+                c_.skip_in_line(
+                    c_.span([](char ch) { return is_digit(ch) || ch == '.' || ch == '-' || ch == '+'; }));
                 const std::string_view num = c_.slice(a, c_.pos());
                 value_text = num;
                 if (c_.peek() == ',' && is_digit(c_.peek(1))) fail_decimal_comma(a, val_line, val_col);
@@ -979,9 +1019,11 @@ private:
             const auto unit_mark = c_.mark();
             const std::string_view unit_word = c_.word();
             AxisUnit unit = AxisUnit::Mm;
-            if (iequals(unit_word, "mm")) {
+            // "mm" or "deg" in any case (compared by hand: this runs for every value)
+            if (unit_word.size() == 2 && upper(unit_word[0]) == 'M' && upper(unit_word[1]) == 'M') {
                 unit = AxisUnit::Mm;
-            } else if (iequals(unit_word, "deg")) {
+            } else if (unit_word.size() == 3 && upper(unit_word[0]) == 'D' && upper(unit_word[1]) == 'E' &&
+                       upper(unit_word[2]) == 'G') {
                 unit = AxisUnit::Deg;
             } else {
                 c_.fail_at(unit_mark, detail::message("the unit mm or deg after the value of ", w));
@@ -1097,7 +1139,18 @@ private:
     std::size_t pos_line_ = 0;  ///< the line of "/POS"
     bool unterminated_ = false;
     bool header_done_ = false;
-    std::unordered_map<int, std::size_t> seen_;  ///< point number → its line
+    std::size_t complete_ = 0;  ///< the positions read to their "};"
+    int max_number_ = 0;        ///< the largest point number so far (while not indexed_)
+    bool indexed_ = false;      ///< seen_ holds every point number read
+    std::unordered_map<int, std::size_t> seen_;  ///< point number → its line (once indexed_)
+    struct ParsedConfig {
+        std::string text;
+        Config config;
+        bool parsed = false;
+        bool used = false;
+    };
+    std::array<ParsedConfig, 8> configs_{};  ///< CONFIG texts parsed last (parse_config)
+    std::size_t next_config_ = 0;
     std::size_t after_brace_ = 0;
     std::size_t last_token_end_ = 0;
     bool comma_ = false;
@@ -1119,6 +1172,7 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
     std::size_t pos_first_line = 0;
     std::size_t pos_end = 0;
     bool pos_unterminated = false;
+    std::size_t end_sections_from = 0;  // prog.sections from /END on
     bool first = true;
     while (scanner.next(line)) {
         if (current == Section::End) {
@@ -1138,7 +1192,7 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
                 case Section::Prog: prog.prog_lines.push_back(to_text_line(line)); break;
                 case Section::Attr: prog.attr_lines.push_back(to_text_line(line)); break;
                 case Section::Appl: prog.appl_lines.push_back(to_text_line(line)); break;
-                case Section::Mn: prog.mn_lines.push_back(to_mn_line(line)); break;
+                case Section::Mn: push_mn_line(prog.mn_lines, line); break;
                 case Section::Pos: break;  // parsed from the bytes below
                 case Section::End: break;
             }
@@ -1175,7 +1229,7 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
                 // entries are not moved as the vector grows (a hint: "/POS" in a comment only stops it early)
                 const std::size_t stop = std::min(text.find("/POS", line.offset), text.size());
                 prog.mn_lines.reserve(count_line_ends(text.substr(line.offset, stop - line.offset)) + 1);
-                prog.mn_lines.push_back(to_mn_line(line));
+                push_mn_line(prog.mn_lines, line);
                 break;
             }
             case Section::Pos: {
@@ -1190,7 +1244,10 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
                     pos_end = end;
                     pos_unterminated = true;
                 }
-                scanner.skip_to(end, count_line_ends(text.substr(pos_begin, end - pos_begin)));
+                // its lines are counted by PosParser, which reads them anyway: the lines from /END on
+                // are numbered from pos_first_line here and moved on when it has (below)
+                scanner.skip_to(end, 0);
+                end_sections_from = prog.sections.size();
                 break;
             }
             case Section::End: prog.end_lines.push_back(to_text_line(line)); break;
@@ -1214,7 +1271,11 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
     parse_attributes(prog);
     MnParser(prog, name).run();
     if (!prog.pos_lines.empty()) {
-        PosParser(prog, text, pos_begin, pos_end, pos_first_line, name, pos_unterminated).run();
+        const std::size_t end_line = PosParser(prog, text, pos_begin, pos_end, pos_first_line, name, pos_unterminated).run();
+        // the /END line was numbered as if /POS had no lines after its header
+        const std::size_t pos_lines = end_line - pos_first_line;
+        for (auto& l : prog.end_lines) l.source_line += pos_lines;
+        for (std::size_t k = end_sections_from; k < prog.sections.size(); ++k) prog.sections[k].source_line += pos_lines;
     }
     return prog;
 }

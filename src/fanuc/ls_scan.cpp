@@ -1,7 +1,8 @@
 // .LS text scanning (src/fanuc/ls_internal.hpp): the cold parts — locating and describing what
 // was found where the reader expected something else — and the whole-text line searches.
 
-#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -50,8 +51,31 @@ void parse_fail_cause(std::string_view name, std::size_t line, std::size_t colum
     detail::fail(ErrorCode::ParseError, name, ":", line, ":", column, ": ", cause);
 }
 
+namespace {
+
+/// Number of '\n' bytes in `s`, eight at a time (std::count took a byte per step).
+std::size_t count_lf(std::string_view s) noexcept {
+    constexpr std::uint64_t ones = 0x0101010101010101ULL;
+    constexpr std::uint64_t low7 = 0x7F7F7F7F7F7F7F7FULL;
+    std::size_t n = 0;
+    std::size_t i = 0;
+    for (; i + 8 <= s.size(); i += 8) {
+        std::uint64_t w = 0;
+        std::memcpy(&w, s.data() + i, 8);
+        const std::uint64_t x = w ^ (ones * '\n');  // a zero byte where s has '\n'
+        // the high bit of each byte set when that byte of x is not zero (no carries between bytes)
+        const std::uint64_t nonzero = ((x & low7) + low7) | x;
+        // one bit per '\n' at the top of its byte; the multiplication sums the eight bytes
+        n += static_cast<std::size_t>((((~nonzero & ~low7) >> 7) * ones) >> 56);
+    }
+    for (; i < s.size(); ++i) n += s[i] == '\n' ? 1 : 0;
+    return n;
+}
+
+}  // namespace
+
 std::size_t count_line_ends(std::string_view s) noexcept {
-    std::size_t n = static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+    std::size_t n = count_lf(s);
     for (std::size_t k = s.find('\r'); k != std::string_view::npos; k = s.find('\r', k + 1)) {
         if (k + 1 >= s.size() || s[k + 1] != '\n') ++n;
     }
