@@ -13,7 +13,11 @@
 #include "ls_test_support.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,6 +25,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -121,6 +126,103 @@ TEST(LsRead, EveryFixtureReadsAndRoundTripsByteForByte) {
         all.all_frames = true;  // every UF of the fixture, the same identity in each
         (void)shift(prog, Pose::identity(), all);
         EXPECT_EQ(to_ls_text(prog), bytes);
+    }
+}
+
+namespace {
+
+/// The lines of `text` split at LF, CRLF and lone CR (line k at index k - 1).
+std::vector<std::string> physical_lines(std::string_view text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '\n' && text[i] != '\r') continue;
+        lines.emplace_back(text.substr(start, i - start));
+        if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+        start = i + 1;
+    }
+    if (start < text.size()) lines.emplace_back(text.substr(start));
+    return lines;
+}
+
+}  // namespace
+
+TEST(LsRead, LineNumbersAfterPosAreTheFilesLines) {
+    // /POS is read by its own parser, which counts its lines: the /END line and those after it
+    // are numbered from that count; checked against a plain split, in every line-end style
+    std::vector<std::pair<std::string, std::string>> texts;
+    for (const auto& name : fixture_names()) texts.emplace_back(name, read_bytes(fixture(name)));
+    const std::string lf =
+        program_with(taught_p1 + "\n" + taught_p1.substr(0, 2) + "2" + taught_p1.substr(3)) + "after /END\n\nlast line";
+    for (const char* eol : {"\n", "\r\n", "\r"}) {
+        std::string t;
+        for (char ch : lf) t += ch == '\n' ? std::string(eol) : std::string(1, ch);
+        texts.emplace_back(std::string("eol ") + (eol[0] == '\r' ? (eol[1] ? "CRLF" : "CR") : "LF"), t);
+    }
+    for (const auto& [name, text] : texts) {
+        SCOPED_TRACE(name);
+        const Program prog = parse_ls(text, name);
+        const std::vector<std::string> lines = physical_lines(text);
+        for (const SectionHeader& h : prog.sections) {
+            ASSERT_GE(h.source_line, 1u);
+            ASSERT_LE(h.source_line, lines.size());
+            EXPECT_EQ(lines[h.source_line - 1].find(h.name), h.name == "/PROG" ? lines[0].find("/PROG") : 0u) << h.name;
+        }
+        for (const TextLine& l : prog.end_lines) {
+            ASSERT_GE(l.source_line, 1u);
+            ASSERT_LE(l.source_line, lines.size());
+            EXPECT_EQ(lines[l.source_line - 1], l.text);
+        }
+        for (const Position& p : prog.positions) {
+            ASSERT_GE(p.source_line, 1u);
+            EXPECT_EQ(lines[p.source_line - 1].find("P["), 0u);
+        }
+    }
+}
+
+TEST(LsRead, ValuesAreTheNearestDoubleToTheirDecimals) {
+    // the reader builds each value from its digits (m / 10^k); it must give what std::from_chars
+    // gives, for every number of decimals a file may hold, and at the limits
+    std::mt19937_64 rng(20261215);
+    std::uniform_int_distribution<long long> mantissa(0, 999999999999LL);
+    std::uniform_int_distribution<int> decimals(0, 9);
+    std::vector<std::string> values = {"0",
+                                       "-0.000",
+                                       ".5",
+                                       "-.063",
+                                       "1000000.000",
+                                       "-1000000",
+                                       "999999.9995",
+                                       "0.1",
+                                       "0.3",
+                                       "123456.789",
+                                       "0.000000000000000000001",
+                                       "900719.9254740993",
+                                       "000000000000000000001.25"};
+    for (int i = 0; i < 3000; ++i) {
+        std::string digits = std::to_string(mantissa(rng) % 1000000000000LL);
+        const int k = decimals(rng);
+        while (static_cast<int>(digits.size()) <= k) digits.insert(0, "0");
+        digits.insert(digits.size() - static_cast<std::size_t>(k), ".");
+        if (k == 0) digits.pop_back();
+        if (rng() % 2) digits.insert(0, "-");
+        // keep within the reader's plausibility limit of 1e6
+        double v = 0.0;
+        (void)std::from_chars(digits.data(), digits.data() + digits.size(), v);
+        if (std::abs(v) <= 1e6) values.push_back(digits);
+    }
+    for (const std::string& text : values) {
+        SCOPED_TRACE(text);
+        double expected = 0.0;
+        const std::string_view unsigned_text =
+            text[0] == '-' ? std::string_view(text).substr(1) : std::string_view(text);
+        (void)std::from_chars(unsigned_text.data(), unsigned_text.data() + unsigned_text.size(), expected,
+                              std::chars_format::fixed);
+        if (text[0] == '-') expected = -expected;
+        const Program prog =
+            parse_ls(program_with("P[1]{\n   GP1:\n\tUF : 0, UT : 1,\n\tJ1= " + text + " deg\n};\n"), "v.ls");
+        const double got = prog.positions.at(0).groups.at(0).joints.at(0).value;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(expected)) << got << " " << expected;
     }
 }
 
@@ -636,6 +738,11 @@ TEST(LsReadErrors, PointsAControllerNeverWrites) {
          "p.ls:12:1: P[1] (line 7) is not closed: '};' is missing before /END (line 12)"},
         {taught_p1.substr(0, taught_p1.size() - 2) + "\n", "p.ls:13:1: expected ';' after '}' closing P[1]"},
         {taught_p1 + "P[1:\"again\"]{\n" + taught_p1.substr(6), "p.ls:13:1: P[1] is defined twice, at lines 7 and 13"},
+        // numbers that stop ascending (P[3], P[1], P[2], then P[1] again; P[3] was first)
+        {"P[3" + taught_p1.substr(3) + taught_p1 + "P[2" + taught_p1.substr(3) + taught_p1,
+         "p.ls:25:1: P[1] is defined twice, at lines 13 and 25"},
+        {"P[3" + taught_p1.substr(3) + taught_p1 + "P[3" + taught_p1.substr(3),
+         "p.ls:19:1: P[3] is defined twice, at lines 7 and 19"},
         {"P[1]{\n   GP1:\n\tUF : 1, UT : 1,\n\tX =  mm\n};\n",
          "p.ls:10:7: expected a number or ******** for X of GP1 of P[1], found 'mm'; X has no value"},
     };
@@ -644,6 +751,11 @@ TEST(LsReadErrors, PointsAControllerNeverWrites) {
         const std::string msg = parse_error(program_with(c.body), "p.ls");
         EXPECT_EQ(msg.rfind(c.message_start, 0), 0u) << msg;
     }
+    // descending numbers, each once: read
+    const Program prog =
+        parse_ls(program_with("P[3" + taught_p1.substr(3) + "P[2" + taught_p1.substr(3) + taught_p1), "p.ls");
+    ASSERT_EQ(prog.positions.size(), 3u);
+    EXPECT_EQ(prog.positions[2].number, 1);
 }
 
 // A value no controller holds is refused by the reader at its line and column (a ParseError, as every

@@ -200,52 +200,64 @@ inline std::size_t matching_bracket(std::string_view s, std::size_t open) noexce
 class PosCursor {
 public:
     PosCursor(std::string_view src, std::size_t begin, std::size_t end, std::size_t first_line, std::string_view name)
-        : src_(src), pos_(begin), end_(end), line_(first_line), line_start_(begin), name_(name) {}
+        : src_(src), data_(src.data()), pos_(begin), end_(end), line_(first_line), line_start_(begin), name_(name) {}
 
     [[nodiscard]] bool at_end() const noexcept { return pos_ >= end_; }
-    [[nodiscard]] char peek(std::size_t k = 0) const noexcept { return pos_ + k < end_ ? src_[pos_ + k] : '\0'; }
+    [[nodiscard]] char peek(std::size_t k = 0) const noexcept { return pos_ + k < end_ ? data_[pos_ + k] : '\0'; }
     [[nodiscard]] std::size_t pos() const noexcept { return pos_; }
     [[nodiscard]] std::size_t line() const noexcept { return line_; }
     [[nodiscard]] std::size_t line_start() const noexcept { return line_start_; }
     [[nodiscard]] std::size_t column() const noexcept { return pos_ - line_start_ + 1; }
-    [[nodiscard]] std::string_view slice(std::size_t a, std::size_t b) const noexcept { return src_.substr(a, b - a); }
+    [[nodiscard]] std::string_view slice(std::size_t a, std::size_t b) const noexcept { return {data_ + a, b - a}; }
     /// Offset of the next `what` at or after `from` inside the section, or npos.
     [[nodiscard]] std::size_t find(std::string_view what, std::size_t from) const noexcept {
         return src_.substr(0, end_).find(what, from);
     }
 
+    // The loops below work on locals: the compiler cannot keep a member in a register across the
+    // byte reads (a char may alias it), and these run for every byte of /POS.
     void advance() noexcept {
-        const char c = src_[pos_++];
-        if (c == '\n' || (c == '\r' && !(pos_ < end_ && src_[pos_] == '\n'))) {
+        const char c = data_[pos_++];
+        if (c == '\n' || (c == '\r' && !(pos_ < end_ && data_[pos_] == '\n'))) {
             ++line_;
             line_start_ = pos_;
         }
     }
     void skip_blanks() noexcept {
-        while (pos_ < end_ && is_blank(src_[pos_])) ++pos_;
+        const char* d = data_;
+        const std::size_t e = end_;
+        std::size_t p = pos_;
+        while (p < e && is_blank(d[p])) ++p;
+        pos_ = p;
     }
     /// Blanks and line ends (counted as advance() counts them).
     void skip_ws() noexcept {
-        while (pos_ < end_) {
-            const char c = src_[pos_];
+        const char* d = data_;
+        const std::size_t e = end_;
+        std::size_t p = pos_;
+        while (p < e) {
+            const char c = d[p];
             if (is_blank(c)) {
-                ++pos_;
+                ++p;
             } else if (c == '\n' || c == '\r') {
-                ++pos_;
-                if (c == '\r' && pos_ < end_ && src_[pos_] == '\n') ++pos_;
+                ++p;
+                if (c == '\r' && p < e && d[p] == '\n') ++p;
                 ++line_;
-                line_start_ = pos_;
+                line_start_ = p;
             } else {
-                return;
+                break;
             }
         }
+        pos_ = p;
     }
     /// The number of bytes from the cursor for which `pred` holds (it must be false for line ends
     /// and '\0'), to pass to skip_in_line.
     template <class Pred>
     [[nodiscard]] std::size_t span(Pred pred) const noexcept {
+        const char* d = data_;
+        const std::size_t e = end_;
         std::size_t p = pos_;
-        while (p < end_ && pred(src_[p])) ++p;
+        while (p < e && pred(d[p])) ++p;
         return p - pos_;
     }
     /// Moves over `n` bytes of the current line (none of them a line end).
@@ -253,19 +265,19 @@ public:
     /// Consumes trailing blanks and one line end when only blanks remain on the line.
     void finish_line() noexcept {
         std::size_t p = pos_;
-        while (p < end_ && is_blank(src_[p])) ++p;
+        while (p < end_ && is_blank(data_[p])) ++p;
         if (p >= end_) {
             pos_ = p;
             return;
         }
-        if (src_[p] == '\r' || src_[p] == '\n') {
+        if (data_[p] == '\r' || data_[p] == '\n') {
             pos_ = p;
             advance();
-            if (src_[pos_ - 1] == '\r' && pos_ < end_ && src_[pos_] == '\n') advance();
+            if (data_[pos_ - 1] == '\r' && pos_ < end_ && data_[pos_] == '\n') advance();
         }
     }
     bool accept(char c) noexcept {
-        if (pos_ < end_ && src_[pos_] == c) {
+        if (pos_ < end_ && data_[pos_] == c) {
             advance();
             return true;
         }
@@ -275,9 +287,13 @@ public:
         if (!accept(c)) fail(what, hint);
     }
     std::string_view word() noexcept {
+        const char* d = data_;
+        const std::size_t e = end_;
         const std::size_t a = pos_;
-        while (pos_ < end_ && is_word(src_[pos_])) ++pos_;
-        return src_.substr(a, pos_ - a);
+        std::size_t p = a;
+        while (p < e && is_word(d[p])) ++p;
+        pos_ = p;
+        return {d + a, p - a};
     }
 
     /// Where the cursor is, to report an error there later.
@@ -298,10 +314,11 @@ public:
     [[noreturn]] void fail_cause(std::string_view cause) const;
     [[noreturn]] void fail_cause_at(std::size_t line, std::size_t column, std::string_view cause) const;
     /// The bytes from the cursor to the end of the section.
-    [[nodiscard]] std::string_view rest() const noexcept { return src_.substr(pos_, end_ - pos_); }
+    [[nodiscard]] std::string_view rest() const noexcept { return {data_ + pos_, end_ - pos_}; }
 
 private:
     std::string_view src_;
+    const char* data_;  ///< src_.data()
     std::size_t pos_;
     std::size_t end_;
     std::size_t line_;

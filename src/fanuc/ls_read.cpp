@@ -992,8 +992,7 @@ private:
                 untaught = true;
             } else {
                 const std::size_t a = c_.pos();
-                c_.skip_in_line(
-                    c_.span([](char ch) { return is_digit(ch) || ch == '.' || ch == '-' || ch == '+'; }));
+                c_.skip_in_line(c_.span([](char ch) { return is_digit(ch) || ch == '.' || ch == '-' || ch == '+'; }));
                 const std::string_view num = c_.slice(a, c_.pos());
                 value_text = num;
                 if (c_.peek() == ',' && is_digit(c_.peek(1))) fail_decimal_comma(a, val_line, val_col);
@@ -1139,9 +1138,9 @@ private:
     std::size_t pos_line_ = 0;  ///< the line of "/POS"
     bool unterminated_ = false;
     bool header_done_ = false;
-    std::size_t complete_ = 0;  ///< the positions read to their "};"
-    int max_number_ = 0;        ///< the largest point number so far (while not indexed_)
-    bool indexed_ = false;      ///< seen_ holds every point number read
+    std::size_t complete_ = 0;                   ///< the positions read to their "};"
+    int max_number_ = 0;                         ///< the largest point number so far (while not indexed_)
+    bool indexed_ = false;                       ///< seen_ holds every point number read
     std::unordered_map<int, std::size_t> seen_;  ///< point number → its line (once indexed_)
     struct ParsedConfig {
         std::string text;
@@ -1271,11 +1270,13 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
     parse_attributes(prog);
     MnParser(prog, name).run();
     if (!prog.pos_lines.empty()) {
-        const std::size_t end_line = PosParser(prog, text, pos_begin, pos_end, pos_first_line, name, pos_unterminated).run();
+        const std::size_t end_line =
+            PosParser(prog, text, pos_begin, pos_end, pos_first_line, name, pos_unterminated).run();
         // the /END line was numbered as if /POS had no lines after its header
         const std::size_t pos_lines = end_line - pos_first_line;
         for (auto& l : prog.end_lines) l.source_line += pos_lines;
-        for (std::size_t k = end_sections_from; k < prog.sections.size(); ++k) prog.sections[k].source_line += pos_lines;
+        for (std::size_t k = end_sections_from; k < prog.sections.size(); ++k)
+            prog.sections[k].source_line += pos_lines;
     }
     return prog;
 }

@@ -1,9 +1,9 @@
 // .LS text scanning (src/fanuc/ls_internal.hpp): the cold parts — locating and describing what
 // was found where the reader expected something else — and the whole-text line searches.
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <cstddef>
 #include <string>
 #include <string_view>
 
