@@ -40,6 +40,9 @@ target_include_directories(cellframe PUBLIC
   $<BUILD_INTERFACE:${CELLFRAME_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cellframe PUBLIC Eigen3::Eigen)
+# parse_ls reads /MN and /POS of a large program on two threads (src/fanuc/ls_read.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(cellframe PUBLIC Threads::Threads)
 
 # Warnings as errors for the project's own code only (not imposed on users).
 add_library(cellframe_warnings INTERFACE)

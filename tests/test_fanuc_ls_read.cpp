@@ -226,6 +226,50 @@ TEST(LsRead, ValuesAreTheNearestDoubleToTheirDecimals) {
     }
 }
 
+TEST(LsRead, LargeProgramsReadAsSmallOnes) {
+    // from 1 MiB of text on, /MN and /POS are parsed on two threads (on a machine with two cores):
+    // the program, its line numbers and its errors are those of one thread; /MN's error comes first
+    const int n = 8000;  // about 1.6 MB
+    std::string mn = "/PROG  BIG\n/ATTR\nDEFAULT_GROUP\t= 1,*,*,*,*;\n/MN\n   1:  UFRAME_NUM=1 ;\n";
+    std::string pos = "/POS\n";
+    for (int i = 1; i <= n; ++i) {
+        const std::string k = std::to_string(i);
+        mn += "  " + std::to_string(i + 1) + ":L P[" + k + "] 100mm/sec FINE    ;\n";
+        pos += "P[" + k + "]{\n   GP1:\n\tUF : 1, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX =   " + k +
+               ".250  mm,\tY =   200.000  mm,\tZ =   300.000  mm,\n\tW =   180.000 deg,\tP =     0.000 deg,\tR =    "
+               "90.000 deg\n};\n";
+    }
+    const std::string text = mn + pos + "/END\nafter\n";
+    ASSERT_GE(text.size(), std::size_t{1} << 20);
+    const Program prog = parse_ls(text, "big.ls");
+    EXPECT_EQ(to_ls_text(prog), text);
+    ASSERT_EQ(prog.positions.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(prog.instructions.size(), static_cast<std::size_t>(n) + 1);
+    EXPECT_DOUBLE_EQ(prog.positions.back().groups.at(0).xyzwpr.x, n + 0.25);
+    EXPECT_EQ(prog.instructions.back().uframe[0].number, 1);
+    const std::size_t end_line = 4 + (n + 1) + 1 + 6 * static_cast<std::size_t>(n) + 1;
+    EXPECT_EQ(prog.sections.back().name, "/END");
+    EXPECT_EQ(prog.sections.back().source_line, end_line);
+    ASSERT_EQ(prog.end_lines.size(), 2u);
+    EXPECT_EQ(prog.end_lines[1].source_line, end_line + 1);
+
+    // an error in /POS alone; one in /MN too (the /MN one wins); a section error before both
+    const std::string::size_type last_x = text.rfind(".250  mm");
+    std::string pos_bad = text;
+    pos_bad[last_x] = ',';
+    const std::size_t last_point_line = end_line - 6;
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(pos_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:" + std::to_string(last_point_line + 3) + ":", "decimal comma in"});
+    std::string both_bad = pos_bad;
+    both_bad.replace(both_bad.find("L P[7]"), 6, "L P[7 ");
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(both_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:12:", "expected ']' closing the position operand"});
+    std::string section_bad = both_bad;
+    section_bad.replace(section_bad.find("/ATTR"), 5, "/MN  ");
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(section_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:4:1:", "a second /MN"});
+}
+
 // ---- sections -----------------------------------------------------------------------------------
 
 TEST(LsRead, ApplWrittenTwiceFirstEmpty) {

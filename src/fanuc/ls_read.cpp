@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -18,6 +19,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -1155,6 +1157,66 @@ private:
     bool comma_ = false;
 };
 
+// ---- /MN and /POS together -------------------------------------------------------------------
+
+/// Where /POS is in the text (parse_ls finds it while it reads the sections).
+struct PosSection {
+    std::size_t begin = 0;       ///< the first byte after the "/POS" line
+    std::size_t end = 0;         ///< the "/END" line (or the end of the text)
+    std::size_t first_line = 0;  ///< the line of `begin`
+    bool unterminated = false;   ///< no /END: the text ends in /POS
+};
+
+/// Texts from this size on parse /MN and /POS on two threads (when the machine has two cores): a
+/// 100,000-point program is 22 MB; below 1 MiB (about 4,500 points) the thread costs more than it saves.
+constexpr std::size_t parallel_min_bytes = std::size_t{1} << 20;
+
+/// Parses /MN (MnParser) and /POS (PosParser) of `prog`; returns the line of the /END line.
+///
+/// Once the sections are known the two are independent: MnParser fills mn_lines and instructions,
+/// PosParser positions and pos_trailing_raw. For a large text /POS is parsed on a second thread into
+/// a Program of its own, then moved in. The result and the errors are those of one thread: the
+/// error of /MN wins over that of /POS (file order), whichever thread finishes first.
+std::size_t parse_mn_and_pos(Program& prog, std::string_view text, std::string_view name, const PosSection& pos) {
+    const auto parse_pos = [&](Program& into) {
+        return PosParser(into, text, pos.begin, pos.end, pos.first_line, name, pos.unterminated).run();
+    };
+    if (text.size() >= parallel_min_bytes && std::thread::hardware_concurrency() >= 2) {
+        Program pos_part;
+        pos_part.sections = prog.sections;  // PosParser's messages name the /PROG line
+        std::size_t end_line = 0;
+        std::exception_ptr pos_error;
+        std::thread worker;
+        try {
+            worker = std::thread([&] {
+                try {
+                    end_line = parse_pos(pos_part);
+                } catch (...) {
+                    pos_error = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {
+            // no thread to be had: one thread does both, below
+        }
+        if (worker.joinable()) {
+            std::exception_ptr mn_error;
+            try {
+                MnParser(prog, name).run();
+            } catch (...) {
+                mn_error = std::current_exception();
+            }
+            worker.join();
+            if (mn_error) std::rethrow_exception(mn_error);
+            if (pos_error) std::rethrow_exception(pos_error);
+            prog.positions = std::move(pos_part.positions);
+            prog.pos_trailing_raw = std::move(pos_part.pos_trailing_raw);
+            return end_line;
+        }
+    }
+    MnParser(prog, name).run();
+    return parse_pos(prog);
+}
+
 }  // namespace
 
 // ---- public --------------------------------------------------------------------------------
@@ -1268,16 +1330,16 @@ Program parse_ls(std::string_view text, std::string_view name_for_errors) {
                                    "copy it again from the controller"));
     }
     parse_attributes(prog);
-    MnParser(prog, name).run();
-    if (!prog.pos_lines.empty()) {
-        const std::size_t end_line =
-            PosParser(prog, text, pos_begin, pos_end, pos_first_line, name, pos_unterminated).run();
-        // the /END line was numbered as if /POS had no lines after its header
-        const std::size_t pos_lines = end_line - pos_first_line;
-        for (auto& l : prog.end_lines) l.source_line += pos_lines;
-        for (std::size_t k = end_sections_from; k < prog.sections.size(); ++k)
-            prog.sections[k].source_line += pos_lines;
+    if (prog.pos_lines.empty()) {
+        MnParser(prog, name).run();
+        return prog;
     }
+    const std::size_t end_line =
+        parse_mn_and_pos(prog, text, name, PosSection{pos_begin, pos_end, pos_first_line, pos_unterminated});
+    // the /END line was numbered as if /POS had no lines after its header
+    const std::size_t pos_lines = end_line - pos_first_line;
+    for (auto& l : prog.end_lines) l.source_line += pos_lines;
+    for (std::size_t k = end_sections_from; k < prog.sections.size(); ++k) prog.sections[k].source_line += pos_lines;
     return prog;
 }
 
