@@ -13,7 +13,11 @@
 #include "ls_test_support.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,6 +25,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -122,6 +127,147 @@ TEST(LsRead, EveryFixtureReadsAndRoundTripsByteForByte) {
         (void)shift(prog, Pose::identity(), all);
         EXPECT_EQ(to_ls_text(prog), bytes);
     }
+}
+
+namespace {
+
+/// The lines of `text` split at LF, CRLF and lone CR (line k at index k - 1).
+std::vector<std::string> physical_lines(std::string_view text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '\n' && text[i] != '\r') continue;
+        lines.emplace_back(text.substr(start, i - start));
+        if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+        start = i + 1;
+    }
+    if (start < text.size()) lines.emplace_back(text.substr(start));
+    return lines;
+}
+
+}  // namespace
+
+TEST(LsRead, LineNumbersAfterPosAreTheFilesLines) {
+    // /POS is read by its own parser, which counts its lines: the /END line and those after it
+    // are numbered from that count; checked against a plain split, in every line-end style
+    std::vector<std::pair<std::string, std::string>> texts;
+    for (const auto& name : fixture_names()) texts.emplace_back(name, read_bytes(fixture(name)));
+    const std::string lf =
+        program_with(taught_p1 + "\n" + taught_p1.substr(0, 2) + "2" + taught_p1.substr(3)) + "after /END\n\nlast line";
+    for (const char* eol : {"\n", "\r\n", "\r"}) {
+        std::string t;
+        for (char ch : lf) t += ch == '\n' ? std::string(eol) : std::string(1, ch);
+        texts.emplace_back(std::string("eol ") + (eol[0] == '\r' ? (eol[1] ? "CRLF" : "CR") : "LF"), t);
+    }
+    for (const auto& [name, text] : texts) {
+        SCOPED_TRACE(name);
+        const Program prog = parse_ls(text, name);
+        const std::vector<std::string> lines = physical_lines(text);
+        for (const SectionHeader& h : prog.sections) {
+            ASSERT_GE(h.source_line, 1u);
+            ASSERT_LE(h.source_line, lines.size());
+            EXPECT_EQ(lines[h.source_line - 1].find(h.name), h.name == "/PROG" ? lines[0].find("/PROG") : 0u) << h.name;
+        }
+        for (const TextLine& l : prog.end_lines) {
+            ASSERT_GE(l.source_line, 1u);
+            ASSERT_LE(l.source_line, lines.size());
+            EXPECT_EQ(lines[l.source_line - 1], l.text);
+        }
+        for (const Position& p : prog.positions) {
+            ASSERT_GE(p.source_line, 1u);
+            EXPECT_EQ(lines[p.source_line - 1].find("P["), 0u);
+        }
+    }
+}
+
+TEST(LsRead, ValuesAreTheNearestDoubleToTheirDecimals) {
+    // the reader builds each value from its digits (m / 10^k); it must give what std::from_chars
+    // gives, for every number of decimals a file may hold, and at the limits
+    std::mt19937_64 rng(20261215);
+    std::uniform_int_distribution<long long> mantissa(0, 999999999999LL);
+    std::uniform_int_distribution<int> decimals(0, 9);
+    std::vector<std::string> values = {"0",
+                                       "-0.000",
+                                       ".5",
+                                       "-.063",
+                                       "1000000.000",
+                                       "-1000000",
+                                       "999999.9995",
+                                       "0.1",
+                                       "0.3",
+                                       "123456.789",
+                                       "0.000000000000000000001",
+                                       "900719.9254740993",
+                                       "000000000000000000001.25"};
+    for (int i = 0; i < 3000; ++i) {
+        std::string digits = std::to_string(mantissa(rng) % 1000000000000LL);
+        const int k = decimals(rng);
+        while (static_cast<int>(digits.size()) <= k) digits.insert(0, "0");
+        digits.insert(digits.size() - static_cast<std::size_t>(k), ".");
+        if (k == 0) digits.pop_back();
+        if (rng() % 2) digits.insert(0, "-");
+        // keep within the reader's plausibility limit of 1e6
+        double v = 0.0;
+        (void)std::from_chars(digits.data(), digits.data() + digits.size(), v);
+        if (std::abs(v) <= 1e6) values.push_back(digits);
+    }
+    for (const std::string& text : values) {
+        SCOPED_TRACE(text);
+        double expected = 0.0;
+        const std::string_view unsigned_text =
+            text[0] == '-' ? std::string_view(text).substr(1) : std::string_view(text);
+        (void)std::from_chars(unsigned_text.data(), unsigned_text.data() + unsigned_text.size(), expected,
+                              std::chars_format::fixed);
+        if (text[0] == '-') expected = -expected;
+        const Program prog =
+            parse_ls(program_with("P[1]{\n   GP1:\n\tUF : 0, UT : 1,\n\tJ1= " + text + " deg\n};\n"), "v.ls");
+        const double got = prog.positions.at(0).groups.at(0).joints.at(0).value;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(expected)) << got << " " << expected;
+    }
+}
+
+TEST(LsRead, LargeProgramsReadAsSmallOnes) {
+    // from 1 MiB of text on, /MN and /POS are parsed on two threads (on a machine with two cores):
+    // the program, its line numbers and its errors are those of one thread; /MN's error comes first
+    const int n = 8000;  // about 1.6 MB
+    std::string mn = "/PROG  BIG\n/ATTR\nDEFAULT_GROUP\t= 1,*,*,*,*;\n/MN\n   1:  UFRAME_NUM=1 ;\n";
+    std::string pos = "/POS\n";
+    for (int i = 1; i <= n; ++i) {
+        const std::string k = std::to_string(i);
+        mn += "  " + std::to_string(i + 1) + ":L P[" + k + "] 100mm/sec FINE    ;\n";
+        pos += "P[" + k + "]{\n   GP1:\n\tUF : 1, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX =   " + k +
+               ".250  mm,\tY =   200.000  mm,\tZ =   300.000  mm,\n\tW =   180.000 deg,\tP =     0.000 deg,\tR =    "
+               "90.000 deg\n};\n";
+    }
+    const std::string text = mn + pos + "/END\nafter\n";
+    ASSERT_GE(text.size(), std::size_t{1} << 20);
+    const Program prog = parse_ls(text, "big.ls");
+    EXPECT_EQ(to_ls_text(prog), text);
+    ASSERT_EQ(prog.positions.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(prog.instructions.size(), static_cast<std::size_t>(n) + 1);
+    EXPECT_DOUBLE_EQ(prog.positions.back().groups.at(0).xyzwpr.x, n + 0.25);
+    EXPECT_EQ(prog.instructions.back().uframe[0].number, 1);
+    const std::size_t end_line = 4 + (n + 1) + 1 + 6 * static_cast<std::size_t>(n) + 1;
+    EXPECT_EQ(prog.sections.back().name, "/END");
+    EXPECT_EQ(prog.sections.back().source_line, end_line);
+    ASSERT_EQ(prog.end_lines.size(), 2u);
+    EXPECT_EQ(prog.end_lines[1].source_line, end_line + 1);
+
+    // an error in /POS alone; one in /MN too (the /MN one wins); a section error before both
+    const std::string::size_type last_x = text.rfind(".250  mm");
+    std::string pos_bad = text;
+    pos_bad[last_x] = ',';
+    const std::size_t last_point_line = end_line - 6;
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(pos_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:" + std::to_string(last_point_line + 3) + ":", "decimal comma in"});
+    std::string both_bad = pos_bad;
+    both_bad.replace(both_bad.find("L P[7]"), 6, "L P[7 ");
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(both_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:12:", "expected ']' closing the position operand"});
+    std::string section_bad = both_bad;
+    section_bad.replace(section_bad.find("/ATTR"), 5, "/MN  ");
+    EXPECT_CELLFRAME_ERROR((void)parse_ls(section_bad, "big.ls"), ErrorCode::ParseError,
+                           {"big.ls:4:1:", "a second /MN"});
 }
 
 // ---- sections -----------------------------------------------------------------------------------
@@ -400,7 +546,7 @@ TEST(LsRead, MnPrintedWithoutLineNumbers) {
     EXPECT_EQ(j1.uframe[0].state, ActiveFrame::State::Number);
     EXPECT_EQ(j1.uframe[0].number, 4);
     EXPECT_EQ(j1.utool[0].number, 2);
-    EXPECT_EQ(j1.uframe[0].set_by, "UFRAME_NUM=4 ;");
+    EXPECT_EQ(set_by_text(prog, j1.uframe[0]), "UFRAME_NUM=4 ;");
     const Instruction& l2 = prog.instructions[7];
     ASSERT_TRUE(l2.motion.has_value());
     ASSERT_EQ(l2.motion->targets.at(0).offsets.size(), 1u);
@@ -430,6 +576,37 @@ TEST(LsRead, MnPrintedWithoutLineNumbers) {
 }
 
 // ---- damaged files ------------------------------------------------------------------------------
+
+TEST(LsRead, ActiveFramesNameTheLineThatSetThem) {
+    // a frame set in a motion's point logic counts from that line on; the text of the setting
+    // line is read from /MN (not copied into every instruction after it)
+    const std::string text =
+        "/PROG  T\n/ATTR\n/MN\n   1:  UFRAME_NUM=3 ;\n   2:J P[1] 100% FINE    ;\n      1:  UTOOL_NUM[GP1]=4 ;\n"
+        "       ------ ;\n   3:  IF R[1]=1,UFRAME_NUM=5 ;\n   4:L P[1] 100mm/sec FINE    ;\n/POS\n/END\n";
+    const Program prog = parse_ls(text, "f.ls");
+    ASSERT_EQ(prog.instructions.size(), 4u);
+    const Instruction& j2 = prog.instructions[1];
+    EXPECT_EQ(j2.uframe[0].state, ActiveFrame::State::Number);
+    EXPECT_EQ(j2.uframe[0].set_by_line, 1u);
+    EXPECT_EQ(j2.uframe[0].set_at_line, 4u);
+    EXPECT_EQ(set_by_text(prog, j2.uframe[0]), "UFRAME_NUM=3 ;");
+    EXPECT_EQ(j2.utool[0].state, ActiveFrame::State::NotSet);  // set by its own point logic: after it
+    const Instruction& i3 = prog.instructions[2];
+    EXPECT_EQ(i3.utool[0].number, 4);
+    EXPECT_EQ(i3.utool[0].set_by_line, 3u);
+    EXPECT_EQ(i3.utool[0].set_at_line, 6u);
+    EXPECT_EQ(set_by_text(prog, i3.utool[0]), "UTOOL_NUM[GP1]=4 ;");
+    EXPECT_EQ(i3.utool[1].state, ActiveFrame::State::NotSet);  // [GP1] only
+    const Instruction& l4 = prog.instructions[3];
+    EXPECT_EQ(l4.uframe[0].state, ActiveFrame::State::Unknown);
+    EXPECT_EQ(set_by_text(prog, l4.uframe[0]), "IF R[1]=1,UFRAME_NUM=5 ;");
+    EXPECT_EQ(instruction_text(prog, l4), "L P[1] 100mm/sec FINE    ;");
+    // a copy reads its own lines; an index beyond the lines gives no text
+    Program copy = prog;
+    copy.mn_lines.resize(2);
+    EXPECT_EQ(set_by_text(copy, l4.uframe[0]), "");
+    EXPECT_EQ(instruction_text(copy, l4), "");
+}
 
 TEST(LsReadErrors, DamagedFilesAreRefusedWithTheirCause) {
     struct Case {
@@ -605,6 +782,11 @@ TEST(LsReadErrors, PointsAControllerNeverWrites) {
          "p.ls:12:1: P[1] (line 7) is not closed: '};' is missing before /END (line 12)"},
         {taught_p1.substr(0, taught_p1.size() - 2) + "\n", "p.ls:13:1: expected ';' after '}' closing P[1]"},
         {taught_p1 + "P[1:\"again\"]{\n" + taught_p1.substr(6), "p.ls:13:1: P[1] is defined twice, at lines 7 and 13"},
+        // numbers that stop ascending (P[3], P[1], P[2], then P[1] again; P[3] was first)
+        {"P[3" + taught_p1.substr(3) + taught_p1 + "P[2" + taught_p1.substr(3) + taught_p1,
+         "p.ls:25:1: P[1] is defined twice, at lines 13 and 25"},
+        {"P[3" + taught_p1.substr(3) + taught_p1 + "P[3" + taught_p1.substr(3),
+         "p.ls:19:1: P[3] is defined twice, at lines 7 and 19"},
         {"P[1]{\n   GP1:\n\tUF : 1, UT : 1,\n\tX =  mm\n};\n",
          "p.ls:10:7: expected a number or ******** for X of GP1 of P[1], found 'mm'; X has no value"},
     };
@@ -613,6 +795,11 @@ TEST(LsReadErrors, PointsAControllerNeverWrites) {
         const std::string msg = parse_error(program_with(c.body), "p.ls");
         EXPECT_EQ(msg.rfind(c.message_start, 0), 0u) << msg;
     }
+    // descending numbers, each once: read
+    const Program prog =
+        parse_ls(program_with("P[3" + taught_p1.substr(3) + "P[2" + taught_p1.substr(3) + taught_p1), "p.ls");
+    ASSERT_EQ(prog.positions.size(), 3u);
+    EXPECT_EQ(prog.positions[2].number, 1);
 }
 
 // A value no controller holds is refused by the reader at its line and column (a ParseError, as every

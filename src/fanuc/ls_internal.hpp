@@ -16,7 +16,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,20 +61,25 @@ inline std::string_view trim_right(std::string_view s) noexcept {
 
 // ---- numbers (ls_scan) -------------------------------------------------------------------------
 
-/// Parses a non-negative decimal integer (no sign); nullopt when `s` is not one or overflows.
+/// Parses a non-negative decimal integer (no sign); nullopt when `s` is not one or overflows an
+/// int (the result of std::from_chars, digit by digit: this runs for every number of /MN and /POS).
 inline std::optional<int> parse_uint(std::string_view s) noexcept {
     if (s.empty()) return std::nullopt;
+    long long v = 0;
     for (char c : s) {
         if (!is_digit(c)) return std::nullopt;
+        v = v * 10 + (c - '0');
+        if (v > std::numeric_limits<int>::max()) return std::nullopt;
     }
-    int v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size()) return std::nullopt;
-    return v;
+    return static_cast<int>(v);
 }
 
 /// Parses a /POS value: an optional sign, digits with at most one '.', no exponent ("550.000",
 /// "-.063", "12"). False (and `out` untouched) for anything else or a value that overflows.
+///
+/// The digits form an integer m and k of them follow the '.': the value is m / 10^k. When m is
+/// below 2^53 and k at most 22 both are exact doubles and the division is correctly rounded, so the
+/// result is the double nearest the decimal, as std::from_chars gives it (which the rest uses).
 inline bool parse_number(std::string_view s, double& out) noexcept {
     if (s.empty()) return false;
     bool neg = false;
@@ -80,21 +87,30 @@ inline bool parse_number(std::string_view s, double& out) noexcept {
         neg = s.front() == '-';
         s.remove_prefix(1);
     }
-    bool digit = false;
     bool dot = false;
+    std::size_t digits = 0;
+    std::size_t fraction = 0;
+    std::uint64_t m = 0;
     for (char ch : s) {
         if (is_digit(ch)) {
-            digit = true;
+            if (++digits <= 19) m = m * 10 + static_cast<std::uint64_t>(ch - '0');
+            if (dot) ++fraction;
         } else if (ch == '.' && !dot) {
             dot = true;
         } else {
             return false;
         }
     }
-    if (!digit) return false;
+    if (digits == 0) return false;
+    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     double v = 0.0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
-    if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return false;
+    if (digits <= 19 && m <= (std::uint64_t{1} << 53) && fraction <= 22) {
+        v = static_cast<double>(m) / pow10[fraction];
+    } else {
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed);
+        if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return false;
+    }
     out = neg ? -v : v;
     return true;
 }
@@ -185,49 +201,84 @@ inline std::size_t matching_bracket(std::string_view s, std::size_t open) noexce
 class PosCursor {
 public:
     PosCursor(std::string_view src, std::size_t begin, std::size_t end, std::size_t first_line, std::string_view name)
-        : src_(src), pos_(begin), end_(end), line_(first_line), line_start_(begin), name_(name) {}
+        : src_(src), data_(src.data()), pos_(begin), end_(end), line_(first_line), line_start_(begin), name_(name) {}
 
     [[nodiscard]] bool at_end() const noexcept { return pos_ >= end_; }
-    [[nodiscard]] char peek(std::size_t k = 0) const noexcept { return pos_ + k < end_ ? src_[pos_ + k] : '\0'; }
+    [[nodiscard]] char peek(std::size_t k = 0) const noexcept { return pos_ + k < end_ ? data_[pos_ + k] : '\0'; }
     [[nodiscard]] std::size_t pos() const noexcept { return pos_; }
     [[nodiscard]] std::size_t line() const noexcept { return line_; }
     [[nodiscard]] std::size_t line_start() const noexcept { return line_start_; }
     [[nodiscard]] std::size_t column() const noexcept { return pos_ - line_start_ + 1; }
-    [[nodiscard]] std::string_view slice(std::size_t a, std::size_t b) const noexcept { return src_.substr(a, b - a); }
+    [[nodiscard]] std::string_view slice(std::size_t a, std::size_t b) const noexcept { return {data_ + a, b - a}; }
     /// Offset of the next `what` at or after `from` inside the section, or npos.
     [[nodiscard]] std::size_t find(std::string_view what, std::size_t from) const noexcept {
         return src_.substr(0, end_).find(what, from);
     }
 
+    // The loops below work on locals: the compiler cannot keep a member in a register across the
+    // byte reads (a char may alias it), and these run for every byte of /POS.
     void advance() noexcept {
-        const char c = src_[pos_++];
-        if (c == '\n' || (c == '\r' && !(pos_ < end_ && src_[pos_] == '\n'))) {
+        const char c = data_[pos_++];
+        if (c == '\n' || (c == '\r' && !(pos_ < end_ && data_[pos_] == '\n'))) {
             ++line_;
             line_start_ = pos_;
         }
     }
     void skip_blanks() noexcept {
-        while (pos_ < end_ && is_blank(src_[pos_])) ++pos_;
+        const char* d = data_;
+        const std::size_t e = end_;
+        std::size_t p = pos_;
+        while (p < e && is_blank(d[p])) ++p;
+        pos_ = p;
     }
+    /// Blanks and line ends (counted as advance() counts them).
     void skip_ws() noexcept {
-        while (pos_ < end_ && is_ws(src_[pos_])) advance();
+        const char* d = data_;
+        const std::size_t e = end_;
+        std::size_t p = pos_;
+        while (p < e) {
+            const char c = d[p];
+            if (is_blank(c)) {
+                ++p;
+            } else if (c == '\n' || c == '\r') {
+                ++p;
+                if (c == '\r' && p < e && d[p] == '\n') ++p;
+                ++line_;
+                line_start_ = p;
+            } else {
+                break;
+            }
+        }
+        pos_ = p;
     }
+    /// The number of bytes from the cursor for which `pred` holds (it must be false for line ends
+    /// and '\0'), to pass to skip_in_line.
+    template <class Pred>
+    [[nodiscard]] std::size_t span(Pred pred) const noexcept {
+        const char* d = data_;
+        const std::size_t e = end_;
+        std::size_t p = pos_;
+        while (p < e && pred(d[p])) ++p;
+        return p - pos_;
+    }
+    /// Moves over `n` bytes of the current line (none of them a line end).
+    void skip_in_line(std::size_t n) noexcept { pos_ += n; }
     /// Consumes trailing blanks and one line end when only blanks remain on the line.
     void finish_line() noexcept {
         std::size_t p = pos_;
-        while (p < end_ && is_blank(src_[p])) ++p;
+        while (p < end_ && is_blank(data_[p])) ++p;
         if (p >= end_) {
             pos_ = p;
             return;
         }
-        if (src_[p] == '\r' || src_[p] == '\n') {
+        if (data_[p] == '\r' || data_[p] == '\n') {
             pos_ = p;
             advance();
-            if (src_[pos_ - 1] == '\r' && pos_ < end_ && src_[pos_] == '\n') advance();
+            if (data_[pos_ - 1] == '\r' && pos_ < end_ && data_[pos_] == '\n') advance();
         }
     }
     bool accept(char c) noexcept {
-        if (pos_ < end_ && src_[pos_] == c) {
+        if (pos_ < end_ && data_[pos_] == c) {
             advance();
             return true;
         }
@@ -237,9 +288,13 @@ public:
         if (!accept(c)) fail(what, hint);
     }
     std::string_view word() noexcept {
+        const char* d = data_;
+        const std::size_t e = end_;
         const std::size_t a = pos_;
-        while (pos_ < end_ && is_word(src_[pos_])) ++pos_;
-        return src_.substr(a, pos_ - a);
+        std::size_t p = a;
+        while (p < e && is_word(d[p])) ++p;
+        pos_ = p;
+        return {d + a, p - a};
     }
 
     /// Where the cursor is, to report an error there later.
@@ -260,10 +315,11 @@ public:
     [[noreturn]] void fail_cause(std::string_view cause) const;
     [[noreturn]] void fail_cause_at(std::size_t line, std::size_t column, std::string_view cause) const;
     /// The bytes from the cursor to the end of the section.
-    [[nodiscard]] std::string_view rest() const noexcept { return src_.substr(pos_, end_ - pos_); }
+    [[nodiscard]] std::string_view rest() const noexcept { return {data_ + pos_, end_ - pos_}; }
 
 private:
     std::string_view src_;
+    const char* data_;  ///< src_.data()
     std::size_t pos_;
     std::size_t end_;
     std::size_t line_;
