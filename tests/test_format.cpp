@@ -11,11 +11,14 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -146,6 +149,38 @@ TEST(FormatNumber, PendantPrintOfPosesIsUnchanged) {
         ASSERT_EQ(x.str(), p.str()) << i;
         ASSERT_EQ(format_xyzwpr(T.xyzwpr()), p.str()) << i;
     }
+}
+
+TEST(FormatNumber, IntoABufferTheSameCharactersWithinTheLimit) {
+    // format_number_to writes what format_number returns and never touches more than
+    // format_number_max_chars characters: the longest cases first (a sign, 15 digits, 17 decimals)
+    std::vector<double> values = {-999999999999999.875,
+                                  999999999999999.875,
+                                  -999999999999999.9,
+                                  -1e15,
+                                  std::numeric_limits<double>::lowest(),
+                                  -std::numeric_limits<double>::denorm_min(),
+                                  -0.0,
+                                  -0.0004,
+                                  std::numeric_limits<double>::quiet_NaN(),
+                                  -std::numeric_limits<double>::infinity()};
+    std::mt19937_64 rng(cellframe::testing::default_seed + 3);
+    std::uniform_int_distribution<std::uint64_t> any_bits;
+    std::uniform_real_distribution<double> mm(-5000.0, 5000.0);
+    for (int i = 0; i < 20000; ++i) values.push_back(i % 2 ? mm(rng) : std::bit_cast<double>(any_bits(rng)));
+    for (const double v : values) {
+        for (int d = -1; d <= 18; ++d) {
+            char buf[format_number_max_chars + 8];
+            std::fill(std::begin(buf), std::end(buf), '#');
+            char* end = format_number_to(buf, v, d);
+            ASSERT_LE(end - buf, static_cast<std::ptrdiff_t>(format_number_max_chars)) << v << " " << d;
+            ASSERT_EQ(std::string(buf, end), format_number(v, d)) << std::hexfloat << v << " " << d;
+            ASSERT_TRUE(std::all_of(buf + format_number_max_chars, std::end(buf), [](char c) { return c == '#'; })) << v << " " << d;
+        }
+    }
+    char buf[format_number_max_chars];
+    EXPECT_EQ(std::string(buf, format_number_to(buf, -999999999999999.875, 17)), "-999999999999999.87500000000000000");
+    EXPECT_EQ(std::string(buf, format_number_to(buf, -0.0004)), "0.000");
 }
 
 // ---- detail::to_chars_fixed: the characters of std::to_chars(fixed, decimals), faster ------------

@@ -870,22 +870,28 @@ std::vector<std::string> row_names(const std::vector<CsvRow>& rows) {
 
 // ---- formatting --------------------------------------------------------------------------------
 
+char* write_number(char* first, double v, int width, int decimals) noexcept {
+    // formatted at `first`, then moved right behind its padding
+    char* const end = format_number_to(first, v, decimals);
+    const auto n = end - first;
+    if (n >= width) return end;
+    const auto padding = static_cast<std::size_t>(width - n);
+    std::memmove(first + padding, first, static_cast<std::size_t>(n));
+    std::memset(first, ' ', padding);
+    return end + padding;
+}
+
 std::string num_w(double v, int width, int decimals) {
-    std::string s = format_number(v, decimals);
-    if (s.size() < static_cast<std::size_t>(width)) s.insert(0, static_cast<std::size_t>(width) - s.size(), ' ');
+    std::string s(number_max_chars(width), ' ');
+    s.resize(static_cast<std::size_t>(write_number(s.data(), v, width, decimals) - s.data()));
     return s;
 }
 
-std::string xyzwpr_text(const Xyzwpr& v, int decimals) {
-    // appended into one reserved string, each value padded in place (num_w's characters): this
-    // runs for every point of a listing
-    std::string s;
-    s.reserve(static_cast<std::size_t>(6 * (decimals + 10)));
-    const auto value = [&](const char* name, double x, int width) {
-        const std::string n = format_number(x, decimals);
-        s += name;
-        if (n.size() < static_cast<std::size_t>(width)) s.append(static_cast<std::size_t>(width) - n.size(), ' ');
-        s += n;
+char* write_xyzwpr_text(char* first, const Xyzwpr& v, int decimals) noexcept {
+    // this runs for every point of a listing: each value padded in place (num_w's characters)
+    const auto value = [&](std::string_view name, double x, int width) {
+        std::memcpy(first, name.data(), name.size());
+        first = write_number(first + name.size(), x, width, decimals);
     };
     value("X ", v.x, decimals + 6);
     value("  Y ", v.y, decimals + 6);
@@ -893,6 +899,12 @@ std::string xyzwpr_text(const Xyzwpr& v, int decimals) {
     value("  W ", v.w, decimals + 5);
     value("  P ", v.p, decimals + 5);
     value("  R ", v.r, decimals + 5);
+    return first;
+}
+
+std::string xyzwpr_text(const Xyzwpr& v, int decimals) {
+    std::string s(xyzwpr_text_max_chars(decimals), ' ');
+    s.resize(static_cast<std::size_t>(write_xyzwpr_text(s.data(), v, decimals) - s.data()));
     return s;
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <cellframe/core/error.hpp>
+#include <cellframe/core/format.hpp>
 #include <cellframe/core/pose.hpp>
 #include <cellframe/fanuc/ls.hpp>
 
@@ -214,6 +215,25 @@ struct CsvFile {
 /// "X   550.000  Y     0.000  Z   300.000  W  180.000  P    0.000  R   90.000" (mm, deg): a pose
 /// as a pendant shows it, format_number of each value right-aligned in a column.
 [[nodiscard]] std::string xyzwpr_text(const Xyzwpr& v, int decimals = 3);
+
+/// The most characters write_number(first, v, width, decimals) writes.
+[[nodiscard]] constexpr std::size_t number_max_chars(int width) {
+    return width > static_cast<int>(format_number_max_chars) ? static_cast<std::size_t>(width)
+                                                             : format_number_max_chars;
+}
+
+/// num_w(v, width, decimals) written to `first`, which has room for number_max_chars(width)
+/// characters; returns the end (no string per value, for listings).
+char* write_number(char* first, double v, int width, int decimals = 3) noexcept;
+
+/// The most characters write_xyzwpr_text(first, v, decimals) writes.
+[[nodiscard]] constexpr std::size_t xyzwpr_text_max_chars(int decimals = 3) {
+    return 6 * (4 + number_max_chars(decimals + 6));
+}
+
+/// xyzwpr_text(v, decimals) written to `first`, which has room for xyzwpr_text_max_chars(decimals)
+/// characters; returns the end.
+char* write_xyzwpr_text(char* first, const Xyzwpr& v, int decimals = 3) noexcept;
 
 /// "X  1050.000  Y  -120.000  Z   310.000": a point (mm), each value right-aligned in 9 characters.
 [[nodiscard]] std::string point_text(const Eigen::Vector3d& p);

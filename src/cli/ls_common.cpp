@@ -5,8 +5,11 @@
 #include <cellframe/core/error.hpp>
 
 #include <algorithm>
+#include <charconv>
+#include <cstring>
 #include <iostream>
 #include <memory>
+#include <string_view>
 
 namespace cellframe::cli {
 
@@ -40,9 +43,14 @@ PositionIndex::PositionIndex(const fanuc::Program& program) {
 }
 
 const fanuc::Position* PositionIndex::find(int number) const noexcept {
+    // a report looks its points up in file order: the entry found last, or the next one, first
+    if (hint_ < by_number_.size() && by_number_[hint_].first == number) return by_number_[hint_].second;
+    if (hint_ + 1 < by_number_.size() && by_number_[hint_ + 1].first == number) return by_number_[++hint_].second;
     const auto it = std::lower_bound(by_number_.begin(), by_number_.end(), number,
                                      [](const auto& entry, int n) { return entry.first < n; });
-    return it != by_number_.end() && it->first == number ? it->second : nullptr;
+    if (it == by_number_.end() || it->first != number) return nullptr;
+    hint_ = static_cast<std::size_t>(it - by_number_.begin());
+    return it->second;
 }
 
 namespace {
@@ -74,10 +82,81 @@ std::string offset_text(const fanuc::MotionOffset& offset) {
     return s;
 }
 
+StdoutBuffer::StdoutBuffer()
+    : data_(std::make_unique_for_overwrite<char[]>(block_size + slack)),
+      capacity_(block_size + slack),
+      end_(data_.get()),
+      limit_(data_.get() + capacity_) {}
+
 void StdoutBuffer::flush() {
-    if (text_.empty()) return;
-    std::cout.write(text_.data(), static_cast<std::streamsize>(text_.size()));
-    text_.clear();
+    const auto n = end_ - data_.get();
+    if (n == 0) return;
+    std::cout.write(data_.get(), n);
+    end_ = data_.get();
+}
+
+void StdoutBuffer::make_room(std::size_t n) {
+    flush();
+    if (n <= capacity_) return;
+    data_ = std::make_unique_for_overwrite<char[]>(n);
+    capacity_ = n;
+    end_ = data_.get();
+    limit_ = data_.get() + capacity_;
+}
+
+StdoutBuffer& StdoutBuffer::append_long(std::string_view s) {
+    flush();
+    if (s.size() >= block_size) {
+        std::cout.write(s.data(), static_cast<std::streamsize>(s.size()));
+        return *this;
+    }
+    return *this << s;
+}
+
+StdoutBuffer& StdoutBuffer::spaces(std::size_t n) {
+    return put(n, [n](char* p) { return std::fill_n(p, n, ' '); });
+}
+
+StdoutBuffer& StdoutBuffer::number(double v, int width, int decimals) {
+    return put(number_max_chars(width), [=](char* p) { return write_number(p, v, width, decimals); });
+}
+
+StdoutBuffer& StdoutBuffer::xyzwpr(const Xyzwpr& v) {
+    return put(xyzwpr_text_max_chars(), [&v](char* p) { return write_xyzwpr_text(p, v); });
+}
+
+void append_point_name(StdoutBuffer& out, const fanuc::Position* position, int number, std::size_t width) {
+    const std::string_view comment =
+        position != nullptr && position->comment ? std::string_view(*position->comment) : std::string_view();
+    const bool has_comment = position != nullptr && position->comment.has_value();
+    // printable() leaves printable ASCII as it is; anything else (and a name longer than a
+    // block's slack) goes through it
+    constexpr std::size_t longest = 256;
+    const bool plain = comment.size() <= longest && std::all_of(comment.begin(), comment.end(), [](char c) {
+                           return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
+                       });
+    if (!plain) {
+        const std::string name = point_name(*position);
+        out << name;
+        if (name.size() < width) out.spaces(width - name.size());
+        return;
+    }
+    out.put(std::max(longest + 32, width), [&](char* first) {
+        char* p = first;
+        *p++ = 'P';
+        *p++ = '[';
+        p = std::to_chars(p, p + 12, number).ptr;
+        if (has_comment) {
+            *p++ = ':';
+            *p++ = '"';
+            if (!comment.empty()) std::memcpy(p, comment.data(), comment.size());
+            p += comment.size();
+            *p++ = '"';
+        }
+        *p++ = ']';
+        const auto n = static_cast<std::size_t>(p - first);
+        return n < width ? std::fill_n(p, width - n, ' ') : p;
+    });
 }
 
 std::size_t count_motions(const fanuc::Program& program, char type) {

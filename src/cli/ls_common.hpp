@@ -12,7 +12,9 @@
 #include <charconv>
 #include <concepts>
 #include <cstddef>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -51,6 +53,7 @@ public:
 
 private:
     std::vector<std::pair<int, const fanuc::Position*>> by_number_;  ///< sorted by number, stable
+    mutable std::size_t hint_ = 0;  ///< where find found the last number (lookups come in file order)
 };
 
 /// Keeps `program` until the process exits, never freeing it: the command is done with it, and
@@ -86,40 +89,73 @@ private:
 
 /// Text for stdout, collected and written in blocks of 64 KiB. A `std::cout <<` per piece (stdout
 /// is kept in step with C stdio: each is an fwrite) cost more than the formatting itself in the
-/// listings of a 100,000-point program. Written when a block fills, at flush() and when destroyed;
-/// flush before writing to stderr so that the two keep their order on a terminal.
+/// listings of a 100,000-point program, and so did a std::string per number: numbers and names
+/// are written straight into the block (put). Written when a block fills, at flush() and when
+/// destroyed; flush before writing to stderr so that the two keep their order on a terminal.
 class StdoutBuffer {
 public:
-    StdoutBuffer() { text_.reserve(block_size); }
+    StdoutBuffer();
     ~StdoutBuffer() { flush(); }
     StdoutBuffer(const StdoutBuffer&) = delete;
     StdoutBuffer& operator=(const StdoutBuffer&) = delete;
 
     StdoutBuffer& operator<<(std::string_view s) {
-        text_.append(s);
-        if (text_.size() >= block_size) flush();
-        return *this;
+        if (s.size() > static_cast<std::size_t>(limit_ - end_)) return append_long(s);
+        if (!s.empty()) std::memcpy(end_, s.data(), s.size());
+        end_ += s.size();
+        return filled();
     }
     StdoutBuffer& operator<<(const std::string& s) { return *this << std::string_view(s); }
     StdoutBuffer& operator<<(const char* s) { return *this << std::string_view(s); }
-    StdoutBuffer& operator<<(char c) { return *this << std::string_view(&c, 1); }
+    StdoutBuffer& operator<<(char c) { return put(1, [c](char* p) { *p = c; return p + 1; }); }
     /// An integer in decimal, as std::ostream writes it.
     template <std::integral T>
     requires(!std::same_as<T, char> && !std::same_as<T, bool>) StdoutBuffer& operator<<(T v) {
-        char digits[24];
-        const auto end = std::to_chars(digits, digits + sizeof digits, v).ptr;
-        return *this << std::string_view(digits, static_cast<std::size_t>(end - digits));
+        return put(24, [v](char* p) { return std::to_chars(p, p + 24, v).ptr; });
     }
     StdoutBuffer& operator<<(bool) = delete;    // std::ostream would write 1 / 0
-    StdoutBuffer& operator<<(double) = delete;  // format it (format_number, num_w) first
+    StdoutBuffer& operator<<(double) = delete;  // format it (number, format_number) first
+
+    /// Text written in place: `write(first)` writes at most `most` characters from `first` and
+    /// returns their end (write_xyzwpr_text, format_number_to, std::to_chars...).
+    template <typename Write>
+    StdoutBuffer& put(std::size_t most, Write&& write) {
+        if (most > static_cast<std::size_t>(limit_ - end_)) make_room(most);
+        end_ = write(end_);
+        return filled();
+    }
+    /// `n` spaces.
+    StdoutBuffer& spaces(std::size_t n);
+    /// num_w(v, width, decimals): format_number(v, decimals) right-aligned in `width` characters.
+    StdoutBuffer& number(double v, int width, int decimals = 3);
+    /// xyzwpr_text(v).
+    StdoutBuffer& xyzwpr(const Xyzwpr& v);
 
     /// Writes what is collected to std::cout.
     void flush();
 
 private:
     static constexpr std::size_t block_size = std::size_t{1} << 16;
-    std::string text_;
+    /// Room beyond a block for what put writes before the block is flushed.
+    static constexpr std::size_t slack = std::size_t{1} << 12;
+
+    StdoutBuffer& filled() {
+        if (static_cast<std::size_t>(end_ - data_.get()) >= block_size) flush();
+        return *this;
+    }
+    StdoutBuffer& append_long(std::string_view s);
+    /// Flushes, and grows the buffer when `n` characters would still not fit.
+    void make_room(std::size_t n);
+
+    std::unique_ptr<char[]> data_;
+    std::size_t capacity_ = 0;
+    char* end_ = nullptr;    ///< the end of what is collected
+    char* limit_ = nullptr;  ///< data_ + capacity_
 };
+
+/// point_name(index.find(number)'s position, number) written to `out`, padded with spaces to at
+/// least `width` characters (pad's characters), without a string for a name of plain ASCII.
+void append_point_name(StdoutBuffer& out, const fanuc::Position* position, int number, std::size_t width = 0);
 
 // ---- point selection (ls_edit_commands.cpp) -----------------------------------------------------
 

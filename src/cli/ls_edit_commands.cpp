@@ -11,9 +11,11 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "common.hpp"
@@ -138,7 +140,7 @@ void check_selection(const Program& prog, const SelectionOptions& options, const
 
 namespace {
 
-std::string status_word(EditStatus s) {
+std::string_view status_word(EditStatus s) {
     switch (s) {
         case EditStatus::Changed: return "changed";
         case EditStatus::Unchanged: return "unchanged";
@@ -180,15 +182,17 @@ std::string summary_line(const EditReport& r) {
 void print_report(const Program& prog, const EditReport& r, bool brief) {
     StdoutBuffer out;
     if (!brief) {
+        // written straight into the buffer, numbers and names included: a 100,000-point report is
+        // 20 MB of text
         const PositionIndex index(prog);
         for (const EditEntry& e : r.entries) {
-            out << "  " << pad(point_name(index, e.point), 18) << " GP" << e.group << "  " << status_word(e.status);
+            out << "  ";
+            append_point_name(out, index.find(e.point), e.point, 18);
+            out << " GP" << e.group << "  " << status_word(e.status);
             if (e.status == EditStatus::Changed || e.status == EditStatus::Unchanged) {
                 out << "\n";
-                if (e.before) out << "      before  " << xyzwpr_text(*e.before) << "\n";
-                if (e.after && e.status == EditStatus::Changed) {
-                    out << "      after   " << xyzwpr_text(*e.after) << "\n";
-                }
+                if (e.before) (out << "      before  ").xyzwpr(*e.before) << "\n";
+                if (e.after && e.status == EditStatus::Changed) (out << "      after   ").xyzwpr(*e.after) << "\n";
             } else if (e.status != EditStatus::NotSelected && !e.reason.empty()) {
                 out << ": " << printable(e.reason) << "\n";
             } else {
@@ -202,13 +206,15 @@ void print_report(const Program& prog, const EditReport& r, bool brief) {
 std::set<int> edited_frames(const Program& prog, const EditReport& r, bool uframe) {
     std::set<int> out;
     const PositionIndex index(prog);
+    std::optional<int> last;  // a set insert only when the number changes: long runs share a frame
     for (const EditEntry& e : r.entries) {
         if (e.status != EditStatus::Changed) continue;
         const auto* p = index.find(e.point);
         const auto* g = p != nullptr ? p->group(e.group) : nullptr;
         if (g == nullptr) continue;
         const auto& n = uframe ? g->uframe : g->utool;
-        if (n) out.insert(*n);
+        if (n && n != last) out.insert(*n);
+        if (n) last = n;
     }
     return out;
 }

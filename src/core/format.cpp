@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "cellframe/core/pose.hpp"
@@ -83,24 +84,34 @@ std::to_chars_result to_chars_fixed(char* first, char* last, double value, int d
 
 }  // namespace detail
 
-std::string format_number(double value, int decimals) {
-    if (std::isnan(value)) return "NaN";
-    if (std::isinf(value)) return value > 0.0 ? "infinity" : "-infinity";
-    char buffer[64];
+char* format_number_to(char* first, double value, int decimals) noexcept {
+    const auto copy = [first](std::string_view text) {
+        std::copy(text.begin(), text.end(), first);
+        return first + text.size();
+    };
+    if (std::isnan(value)) return copy("NaN");
+    if (std::isinf(value)) return copy(value > 0.0 ? "infinity" : "-infinity");
+    char* const last = first + format_number_max_chars;
     if (std::abs(value) >= 1e15) {
         // far beyond any accepted value (tol::max_length_mm): the shortest exact exponent form
-        const auto r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
-        return std::string(buffer, r.ptr);
+        return std::to_chars(first, last, value, std::chars_format::scientific).ptr;
     }
     decimals = std::clamp(decimals, 0, 17);
     // to_chars(fixed, decimals) is printf("%.*f") in the "C" locale, correctly rounded from the
     // exact binary value, whatever the program's global locale (snprintf would write "2,500"
     // under a German LC_NUMERIC). Below 1e15 with 17 decimals: at most 16 + 1 + 17 + sign characters.
-    const auto result = detail::to_chars_fixed(buffer, buffer + sizeof buffer, value, decimals);
-    std::string s(buffer, result.ptr);
+    char* const end = detail::to_chars_fixed(first, last, value, decimals).ptr;
     // a value that rounds to zero ("-0.000") is written without its sign
-    if (!s.empty() && s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-    return s;
+    if (*first == '-' && std::all_of(first + 1, end, [](char c) { return c == '0' || c == '.'; })) {
+        std::copy(first + 1, end, first);
+        return end - 1;
+    }
+    return end;
+}
+
+std::string format_number(double value, int decimals) {
+    char buffer[format_number_max_chars];
+    return std::string(buffer, format_number_to(buffer, value, decimals));
 }
 
 std::string format_vector(const Eigen::Vector3d& v, int decimals) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -25,6 +26,15 @@ class Pose;
 /// format_number(-0.0004, 4) == "-0.0004", format_number(2.675, 2) == "2.67" (2.675 is stored a
 /// little below).
 [[nodiscard]] std::string format_number(double value, int decimals = 3);
+
+/// The most characters format_number writes, whatever the value and the decimals: a sign, 15
+/// integer digits (below 1e15), the point and 17 decimals.
+inline constexpr std::size_t format_number_max_chars = 40;
+
+/// format_number(value, decimals) written to `first`, which has room for format_number_max_chars
+/// characters, instead of into a new string; returns the end of what it wrote. For text made of
+/// many numbers (the listing of a 100,000-point program) without a string per value. Never throws.
+char* format_number_to(char* first, double value, int decimals = 3) noexcept;
 
 /// "(x, y, z)" with format_number of each component.
 [[nodiscard]] std::string format_vector(const Eigen::Vector3d& v, int decimals = 3);
