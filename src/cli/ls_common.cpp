@@ -92,6 +92,7 @@ void StdoutBuffer::flush() {
     const auto n = end_ - data_.get();
     if (n == 0) return;
     std::cout.write(data_.get(), n);
+    flushed_ += static_cast<std::size_t>(n);
     end_ = data_.get();
 }
 
@@ -108,6 +109,7 @@ StdoutBuffer& StdoutBuffer::append_long(std::string_view s) {
     flush();
     if (s.size() >= block_size) {
         std::cout.write(s.data(), static_cast<std::streamsize>(s.size()));
+        flushed_ += s.size();
         return *this;
     }
     return *this << s;
@@ -125,6 +127,35 @@ StdoutBuffer& StdoutBuffer::xyzwpr(const Xyzwpr& v) {
     return put(xyzwpr_text_max_chars(), [&v](char* p) { return write_xyzwpr_text(p, v); });
 }
 
+namespace {
+
+/// Printable ASCII (0x20-0x7E): what printable() leaves as it is.
+bool plain_ascii(std::string_view text) noexcept {
+    return std::all_of(text.begin(), text.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u >= 0x20 && u < 0x7f;
+    });
+}
+
+}  // namespace
+
+void append_printable(StdoutBuffer& out, std::string_view text) {
+    if (plain_ascii(text)) {
+        out << text;
+    } else {
+        out << printable(text);
+    }
+}
+
+void append_offset_text(StdoutBuffer& out, const fanuc::MotionOffset& offset) {
+    switch (offset.kind) {
+        case fanuc::MotionOffset::Kind::Offset: out << "Offset"; break;
+        case fanuc::MotionOffset::Kind::ToolOffset: out << "Tool_Offset"; break;
+        case fanuc::MotionOffset::Kind::VisionOffset: out << "VOFFSET"; break;
+    }
+    if (offset.reg) append_printable(out << ",", offset.reg->text);
+}
+
 void append_point_name(StdoutBuffer& out, const fanuc::Position* position, int number, std::size_t width) {
     const std::string_view comment =
         position != nullptr && position->comment ? std::string_view(*position->comment) : std::string_view();
@@ -132,9 +163,7 @@ void append_point_name(StdoutBuffer& out, const fanuc::Position* position, int n
     // printable() leaves printable ASCII as it is; anything else (and a name longer than a
     // block's slack) goes through it
     constexpr std::size_t longest = 256;
-    const bool plain = comment.size() <= longest && std::all_of(comment.begin(), comment.end(), [](char c) {
-                           return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
-                       });
+    const bool plain = comment.size() <= longest && plain_ascii(comment);
     if (!plain) {
         const std::string name = point_name(*position);
         out << name;

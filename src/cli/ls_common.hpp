@@ -133,6 +133,10 @@ public:
 
     /// Writes what is collected to std::cout.
     void flush();
+    /// The characters written so far, flushed or not (for padding text of unknown length).
+    [[nodiscard]] std::size_t written() const noexcept {
+        return flushed_ + static_cast<std::size_t>(end_ - data_.get());
+    }
 
 private:
     static constexpr std::size_t block_size = std::size_t{1} << 16;
@@ -151,7 +155,14 @@ private:
     std::size_t capacity_ = 0;
     char* end_ = nullptr;    ///< the end of what is collected
     char* limit_ = nullptr;  ///< data_ + capacity_
+    std::size_t flushed_ = 0;
 };
+
+/// printable(text) written to `out` (text of printable ASCII as it is, without a copy).
+void append_printable(StdoutBuffer& out, std::string_view text);
+
+/// offset_text(offset) written to `out`.
+void append_offset_text(StdoutBuffer& out, const fanuc::MotionOffset& offset);
 
 /// point_name(index.find(number)'s position, number) written to `out`, padded with spaces to at
 /// least `width` characters (pad's characters), without a string for a name of plain ASCII.

@@ -5,6 +5,7 @@
 #include <cellframe/fanuc/ls_edit.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,11 @@ struct InfoOptions {
     bool csv = false;  ///< --csv: the points as a table
 };
 
+/// csv_number(v) written to `out` (no string per value).
+void append_csv_number(StdoutBuffer& out, double v) {
+    out.put(40, [v](char* p) { return std::to_chars(p, p + 40, v).ptr; });  // csv_number's characters
+}
+
 /// `ls info --csv`: one row per group of every listed position, the values as read (docs/cli.md,
 /// "ls info"): point,comment,group,representation,taught,uf,ut,config,x,y,z,w,p,r,j1..j9,e1..e3;
 /// the cells a group does not have are empty (joints of a Cartesian group, an untaught value).
@@ -48,7 +54,7 @@ void print_points_csv(const Program& prog, const std::function<bool(int)>& liste
     auto axes = [&](const std::vector<fanuc::AxisValue>& v, std::size_t n) {
         for (std::size_t i = 0; i < n; ++i) {
             out << ",";
-            if (i < v.size() && !v[i].untaught) out << csv_number(v[i].value);
+            if (i < v.size() && !v[i].untaught) append_csv_number(out, v[i].value);
         }
     };
     for (const auto& p : prog.positions) {
@@ -62,7 +68,7 @@ void print_points_csv(const Program& prog, const std::function<bool(int)>& liste
             const double v[6] = {g.xyzwpr.x, g.xyzwpr.y, g.xyzwpr.z, g.xyzwpr.w, g.xyzwpr.p, g.xyzwpr.r};
             for (std::size_t i = 0; i < 6; ++i) {
                 out << ",";
-                if (cart && !g.untaught_xyzwpr[i]) out << csv_number(v[i]);
+                if (cart && !g.untaught_xyzwpr[i]) append_csv_number(out, v[i]);
             }
             axes(cart ? std::vector<fanuc::AxisValue>{} : g.joints, 9);
             axes(g.extended_axes, 3);
@@ -368,13 +374,15 @@ void run_info(const InfoOptions& o) {
     if (!std::is_sorted(number_at.begin(), number_at.end(), by_line)) {
         std::stable_sort(number_at.begin(), number_at.end(), by_line);
     }
-    auto line_label = [&](std::size_t source_line) {
+    auto line_number = [&](std::size_t source_line) -> const int* {
         // the last entry of the line, as a map assigned in file order kept it
         const auto it = std::upper_bound(number_at.begin(), number_at.end(), source_line,
                                          [](std::size_t line, const auto& entry) { return line < entry.first; });
-        return it == number_at.begin() || std::prev(it)->first != source_line
-                   ? "file line " + std::to_string(source_line)
-                   : num_w(static_cast<double>(std::prev(it)->second), 4, 0);
+        return it == number_at.begin() || std::prev(it)->first != source_line ? nullptr : &std::prev(it)->second;
+    };
+    auto line_label = [&](std::size_t source_line) {
+        const int* n = line_number(source_line);
+        return n == nullptr ? "file line " + std::to_string(source_line) : num_w(static_cast<double>(*n), 4, 0);
     };
     auto trim_label = [](std::string s) { return s.erase(0, s.find_first_not_of(' ')); };
     auto frame_pairs = [](const fanuc::GroupSummary& gs) {
@@ -424,15 +432,25 @@ void run_info(const InfoOptions& o) {
     if (!o.brief) {
         out << "Motions (" << summary.motions
             << "; the UF/UT active at each: '-' not set in the program, '?' set at run time)\n";
+        // each line written straight into the buffer (line_label's, pad's and xyzwpr_text's
+        // characters): a string per number, name or target was most of the listing's cost
         for (const auto& ins : prog.instructions) {
             if (!ins.motion) continue;
-            std::string targets;
-            for (const auto& t : ins.motion->targets) {
-                if (!targets.empty()) targets += "  ";
-                targets += printable(t.position.text);
-                for (const auto& off : t.offsets) targets += " " + offset_text(off);
+            out << "  ";
+            if (const int* n = line_number(ins.source_line)) {
+                out.number(static_cast<double>(*n), 4, 0);
+            } else {
+                out << "file line " << ins.source_line;
             }
-            if (ins.motion->incremental) targets += " INC";
+            out << ":" << static_cast<char>(ins.motion->type) << " ";
+            const std::size_t targets_start = out.written();
+            for (const auto& t : ins.motion->targets) {
+                if (out.written() != targets_start) out << "  ";
+                append_printable(out, t.position.text);
+                for (const auto& off : t.offsets) append_offset_text(out << " ", off);
+            }
+            if (ins.motion->incremental) out << " INC";
+            if (const std::size_t n = out.written() - targets_start; n < 40) out.spaces(40 - n);
             std::string frames;
             for (int g : group_numbers) {
                 const auto gi = static_cast<std::size_t>(g - 1);
@@ -440,16 +458,34 @@ void run_info(const InfoOptions& o) {
                 if (group_numbers.size() > 1) frames += "GP" + std::to_string(g) + " ";
                 frames += "UF " + frame_text(ins.uframe[gi]) + " UT " + frame_text(ins.utool[gi]);
             }
-            out << "  " << line_label(ins.source_line) << ":" << static_cast<char>(ins.motion->type) << " "
-                << pad(targets, 40) << "  " << frames << "\n";
+            out << "  " << frames << "\n";
         }
         out << "Points\n";
+        const auto frame_number = [&](const std::optional<int>& n) {
+            if (n) {
+                out << *n;
+            } else {
+                out << "F";
+            }
+        };
+        const auto value = [&](const fanuc::AxisValue& a) {
+            if (a.untaught) {
+                out << "********";
+            } else {
+                out.number(a.value, 0);
+            }
+            out << " " << unit_text(a.unit);
+        };
         for (const auto& p : prog.positions) {
             if (!listed(p.number)) continue;
-            out << "  " << point_name(p) << "\n";
+            out << "  ";
+            append_point_name(out, &p, p.number);
+            out << "\n";
             for (const auto& g : p.groups) {
-                out << "    GP" << g.group << "  UF " << (g.uframe ? std::to_string(*g.uframe) : "F") << "  UT "
-                    << (g.utool ? std::to_string(*g.utool) : "F");
+                out << "    GP" << g.group << "  UF ";
+                frame_number(g.uframe);
+                out << "  UT ";
+                frame_number(g.utool);
                 // an untaught group names its "********" axes; one with some taught values shows them
                 const std::vector<std::string> untaught = untaught_axes(g);
                 const std::size_t axes = (g.representation == fanuc::Representation::Cartesian ? 6 : g.joints.size()) +
@@ -459,26 +495,33 @@ void run_info(const InfoOptions& o) {
                     out << "  untaught: " << join_strings(untaught) << "\n";
                     continue;
                 }
-                const auto value = [](const fanuc::AxisValue& a) {
-                    return (a.untaught ? std::string("********") : format_number(a.value)) + " " + unit_text(a.unit);
-                };
                 if (g.representation == fanuc::Representation::Cartesian) {
-                    if (g.has_config) out << "  CONFIG '" << printable(g.config_text) << "'";
+                    if (g.has_config) {
+                        append_printable(out << "  CONFIG '", g.config_text);
+                        out << "'";
+                    }
                     if (!g.name_prefix.empty()) {
                         out << "  (names " << printable(g.name_prefix) << "X..." << printable(g.name_prefix) << "R)";
                     }
                     if (!g.taught) out << "  untaught: " << join_strings(untaught);
-                    out << "\n        " << (g.taught ? xyzwpr_text(g.xyzwpr) : xyzwpr_text_untaught(g));
+                    out << "\n        ";
+                    if (g.taught) {
+                        out.xyzwpr(g.xyzwpr);
+                    } else {
+                        out << xyzwpr_text_untaught(g);
+                    }
                 } else {
                     out << "  joint";
                     if (!g.taught) out << "  untaught: " << join_strings(untaught);
                     out << "\n        ";
                     for (std::size_t k = 0; k < g.joints.size(); ++k) {
-                        out << (k > 0 ? "  " : "") << "J" << k + 1 << " " << value(g.joints[k]);
+                        out << (k > 0 ? "  " : "") << "J" << k + 1 << " ";
+                        value(g.joints[k]);
                     }
                 }
                 for (std::size_t k = 0; k < g.extended_axes.size(); ++k) {
-                    out << "  E" << k + 1 << " " << value(g.extended_axes[k]);
+                    out << "  E" << k + 1 << " ";
+                    value(g.extended_axes[k]);
                 }
                 out << "\n";
             }
