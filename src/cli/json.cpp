@@ -188,16 +188,16 @@ namespace {
 
 /// to_json of an entry whose position (nullptr when the program has none) is already looked up.
 json entry_json(const fanuc::EditEntry& e, const fanuc::Position* p) {
-    json::object_t o;  // placed in order, as to_json(Xyzwpr)
-    o.reserve(7);
-    o.emplace_back("point", e.point);
-    o.emplace_back("comment", p != nullptr && p->comment ? json(utf8(*p->comment)) : json(nullptr));
-    o.emplace_back("group", e.group);
-    o.emplace_back("status", std::string(fanuc::to_string(e.status)));
-    if (!e.reason.empty()) o.emplace_back("reason", e.reason);
-    if (e.before) o.emplace_back("before", to_json(*e.before));
-    if (e.after) o.emplace_back("after", to_json(*e.after));
-    return json(std::move(o));
+    // (print_report_json writes the entries as text; this is for the other commands)
+    json j = json::object();
+    j["point"] = e.point;
+    j["comment"] = p != nullptr && p->comment ? json(utf8(*p->comment)) : json(nullptr);
+    j["group"] = e.group;
+    j["status"] = std::string(fanuc::to_string(e.status));
+    if (!e.reason.empty()) j["reason"] = e.reason;
+    if (e.before) j["before"] = to_json(*e.before);
+    if (e.after) j["after"] = to_json(*e.after);
+    return j;
 }
 
 }  // namespace
@@ -218,108 +218,196 @@ json summary_json(const fanuc::EditReport& r) {
 
 namespace {
 
-/// `s` as dump() writes a JSON string (no ASCII escaping, invalid UTF-8 replaced): printable
-/// ASCII without '"' and '\\' as it is, anything else through the library.
-void append_json_string(std::string& out, std::string_view s) {
-    const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+/// Printable ASCII without '"' and '\\': what dump() writes as it is.
+bool plain_json_text(std::string_view s) noexcept {
+    return std::all_of(s.begin(), s.end(), [](char c) {
         const auto u = static_cast<unsigned char>(c);
         return u >= 0x20 && u < 0x7f && c != '"' && c != '\\';
     });
-    if (plain) {
-        out.append(1, '"').append(s).append(1, '"');
+}
+
+/// `s` as dump() writes a JSON string (no ASCII escaping, invalid UTF-8 replaced): plain text
+/// (plain_json_text) as it is, anything else through the library.
+void append_json_string(StdoutBuffer& out, std::string_view s) {
+    if (plain_json_text(s)) {
+        out << "\"" << s << "\"";
     } else {
-        out += json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+        out << json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+}
+
+/// A string from a file (a comment) as to_json writes it: utf8(s) as dump() writes it.
+void append_json_file_text(StdoutBuffer& out, std::string_view s) {
+    if (plain_json_text(s)) {
+        out << "\"" << s << "\"";  // ASCII: utf8(s) == s
+    } else {
+        append_json_string(out, utf8(s));
     }
 }
 
 /// `v` as dump() writes a double: the shortest round-trip digits of nlohmann/json's own
 /// to_chars ("1.0", "-72.46", "1e-05"), "null" when not finite.
-void append_json_number(std::string& out, double v) {
+void append_json_number(StdoutBuffer& out, double v) {
     if (!std::isfinite(v)) {
-        out += "null";
+        out << "null";
         return;
     }
-    std::array<char, 64> buffer{};
-    char* end = nlohmann::detail::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-    out.append(buffer.data(), end);
+    // nlohmann's to_chars writes at most 24 characters ("-1.7976931348623157e+308")
+    out.put(64, [v](char* first) { return nlohmann::detail::to_chars(first, first + 64, v); });
 }
 
-void append_json_xyzwpr(std::string& out, const Xyzwpr& v) {
-    constexpr std::string_view pad = "\n        ";
-    out += "{";
-    const std::array<std::pair<const char*, double>, 6> members{
-        {{"\"x\": ", v.x}, {"\"y\": ", v.y}, {"\"z\": ", v.z}, {"\"w\": ", v.w}, {"\"p\": ", v.p}, {"\"r\": ", v.r}}};
-    for (std::size_t i = 0; i < members.size(); ++i) {
-        out += i == 0 ? pad : std::string_view(",\n        ");
-        out += members[i].first;
-        append_json_number(out, members[i].second);
+/// to_json(Xyzwpr) as the value of a member of an element of a top-level array ("entries",
+/// "joint_points"): its members eight spaces in.
+void append_json_xyzwpr(StdoutBuffer& out, const Xyzwpr& v) {
+    out << "{\n        \"x\": ";
+    append_json_number(out, v.x);
+    out << ",\n        \"y\": ";
+    append_json_number(out, v.y);
+    out << ",\n        \"z\": ";
+    append_json_number(out, v.z);
+    out << ",\n        \"w\": ";
+    append_json_number(out, v.w);
+    out << ",\n        \"p\": ";
+    append_json_number(out, v.p);
+    out << ",\n        \"r\": ";
+    append_json_number(out, v.r);
+    out << "\n      }";
+}
+
+/// A json array of doubles (a std::vector<double> member) at the place of append_json_xyzwpr.
+void append_json_numbers(StdoutBuffer& out, const std::vector<double>& v) {
+    if (v.empty()) {
+        out << "[]";
+        return;
     }
-    out += "\n      }";
+    out << "[";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        out << (i == 0 ? "\n        " : ",\n        ");
+        append_json_number(out, v[i]);
+    }
+    out << "\n      ]";
 }
 
 /// entry_json(e, p) as dump(2) writes it as an element of the document's "entries" (four spaces
 /// in), without building the json value: 100,000 entries of twelve numbers each.
-void append_entry_json(std::string& out, const fanuc::EditEntry& e, const fanuc::Position* p) {
-    out += "    {\n      \"point\": ";
-    out += std::to_string(e.point);
-    out += ",\n      \"comment\": ";
+void append_entry_json(StdoutBuffer& out, const fanuc::EditEntry& e, const fanuc::Position* p) {
+    out << "    {\n      \"point\": " << e.point << ",\n      \"comment\": ";
     if (p != nullptr && p->comment) {
-        append_json_string(out, utf8(*p->comment));
+        append_json_file_text(out, *p->comment);
     } else {
-        out += "null";
+        out << "null";
     }
-    out += ",\n      \"group\": ";
-    out += std::to_string(e.group);
-    out += ",\n      \"status\": ";
+    out << ",\n      \"group\": " << e.group << ",\n      \"status\": ";
     append_json_string(out, fanuc::to_string(e.status));
     if (!e.reason.empty()) {
-        out += ",\n      \"reason\": ";
+        out << ",\n      \"reason\": ";
         append_json_string(out, e.reason);
     }
     if (e.before) {
-        out += ",\n      \"before\": ";
+        out << ",\n      \"before\": ";
         append_json_xyzwpr(out, *e.before);
     }
     if (e.after) {
-        out += ",\n      \"after\": ";
+        out << ",\n      \"after\": ";
         append_json_xyzwpr(out, *e.after);
     }
-    out += "\n    }";
+    out << "\n    }";
+}
+
+/// to_json(e) as dump(2) writes it as an element of the document's "joint_points", without
+/// building the json value (one point in twenty of a program is a joint point).
+void append_joint_entry_json(StdoutBuffer& out, const fanuc::JointEditEntry& e) {
+    out << "    {\n      \"point\": " << e.point << ",\n      \"group\": " << e.group << ",\n      \"status\": ";
+    append_json_string(out, fanuc::to_string(e.status));
+    if (!e.reason.empty()) {
+        out << ",\n      \"reason\": ";
+        append_json_string(out, e.reason);
+    }
+    out << ",\n      \"joints_before\": ";
+    append_json_numbers(out, e.joints_before);
+    out << ",\n      \"joints_after\": ";
+    append_json_numbers(out, e.joints_after);
+    out << ",\n      \"extended_axes_before\": ";
+    append_json_numbers(out, e.extended_axes_before);
+    out << ",\n      \"extended_axes_after\": ";
+    append_json_numbers(out, e.extended_axes_after);
+    if (e.base_T_flange_before) {
+        out << ",\n      \"base_T_flange_before\": ";
+        append_json_xyzwpr(out, *e.base_T_flange_before);
+    }
+    if (e.base_T_flange_after) {
+        out << ",\n      \"base_T_flange_after\": ";
+        append_json_xyzwpr(out, *e.base_T_flange_after);
+    }
+    if (e.config) {
+        out << ",\n      \"config\": ";
+        append_json_string(out, e.config->to_string());
+    }
+    if (e.config_after) {
+        out << ",\n      \"config_after\": ";
+        append_json_string(out, e.config_after->to_string());
+    }
+    out << "\n    }";
+}
+
+/// An array of the document's top level (two spaces in) of `n` elements, each written by
+/// `element(out, i)` as dump(2) places it (four spaces in).
+template <typename Element>
+void append_top_level_array(StdoutBuffer& out, std::size_t n, Element&& element) {
+    if (n == 0) {
+        out << "[]";
+        return;
+    }
+    out << "[\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0) out << ",\n";
+        element(out, i);
+    }
+    out << "\n  ]";
 }
 
 }  // namespace
 
-void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc::Program& program) {
-    if (!head.is_object() || head.empty() || head.contains("summary") || head.contains("entries")) {
-        print_json(merge(head, to_json(r, program)));
+void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc::Program& program,
+                       const std::vector<fanuc::JointEditEntry>* joint_points) {
+    constexpr std::string_view joints_member = "\n  \"joint_points\": null";
+    if (!head.is_object() || head.empty() || head.contains("summary") || head.contains("entries") ||
+        (joint_points != nullptr && (!head.contains("joint_points") || !head["joint_points"].is_null()))) {
+        json whole = merge(head, to_json(r, program));
+        if (joint_points != nullptr) {
+            json joints = json::array();
+            for (const auto& e : *joint_points) joints.push_back(to_json(e));
+            whole["joint_points"] = std::move(joints);
+        }
+        print_json(whole);
         return;
     }
     json first = head;
     first["summary"] = summary_json(r);
-    std::string text = first.dump(2, ' ', false, json::error_handler_t::replace);
-    text.resize(text.size() - 2);  // the closing "\n}" (the document continues)
-    text += ",\n  \"entries\": ";
-    if (r.entries.empty()) {
-        text += "[]";
-    } else {
-        // each entry written as dump(2) would place it (entry_json's members, in order, numbers by
-        // the library's own formatting), printed in blocks: building a json value per entry and
-        // dumping it was most of the command's time (docs/performance.md)
-        constexpr std::size_t block_size = 1 << 16;
-        const PositionIndex index(program);
-        text += "[\n";
-        for (std::size_t i = 0; i < r.entries.size(); ++i) {
-            if (i > 0) text += ",\n";
-            append_entry_json(text, r.entries[i], index.find(r.entries[i].point));
-            if (text.size() >= block_size) {
-                std::cout << text;
-                text.clear();
-            }
-        }
-        text += "\n  ]";
+    const std::string text = first.dump(2, ' ', false, json::error_handler_t::replace);
+    // the document continues after it: without the closing "\n}"
+    std::string_view rest = std::string_view(text).substr(0, text.size() - 2);
+    StdoutBuffer out;
+    if (joint_points != nullptr) {
+        // the placeholder's line: a top-level member (two spaces in, after a line break; a string
+        // never holds a raw line break), whose value is written in its place
+        const std::size_t at = rest.find(joints_member);
+        const std::size_t value_at = at + joints_member.size() - 4;  // "null"
+        out << rest.substr(0, value_at);
+        append_top_level_array(out, joint_points->size(), [&](StdoutBuffer& o, std::size_t i) {
+            append_joint_entry_json(o, (*joint_points)[i]);
+        });
+        rest = rest.substr(value_at + 4);
     }
-    text += "\n}\n";
-    std::cout << text;
+    out << rest << ",\n  \"entries\": ";
+    // each entry written as dump(2) would place it (entry_json's members, in order, numbers by the
+    // library's own formatting), straight into the output: building a json value per entry and
+    // dumping it was most of the command's time (docs/performance.md)
+    const PositionIndex index(program);
+    append_top_level_array(out, r.entries.size(), [&](StdoutBuffer& o, std::size_t i) {
+        append_entry_json(o, r.entries[i], index.find(r.entries[i].point));
+    });
+    out << "\n}\n";
 }
 
 json to_json(const fanuc::EditReport& r, const fanuc::Program& program) {

@@ -31,6 +31,7 @@ struct EditReport;
 struct FrameMismatch;
 struct GroupSummary;
 struct Instruction;
+struct JointEditEntry;
 struct MotionTarget;
 struct Position;
 struct PositionGroup;
@@ -116,7 +117,11 @@ void print_json(const json& j);
 
 /// Writes to stdout exactly what print_json(merge(head, to_json(r, program))) writes, an entry at a
 /// time: the report of a large program is never held as one JSON document (docs/performance.md).
-void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc::Program& program);
+/// With `joint_points`, head's member "joint_points" (null, holding its place) is written as the
+/// array of to_json of these entries, without building it (robot_json(r, setup, false) leaves the
+/// place).
+void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc::Program& program,
+                       const std::vector<fanuc::JointEditEntry>* joint_points = nullptr);
 
 /// {"state": "not_set"}, {"state": "number", "number", "set_at_line", "set_by"} or
 /// {"state": "unknown", "set_at_line", "set_by"}.

@@ -299,7 +299,8 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
     if (as_json) {
         json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
         if (!e.report.empty()) head["report"] = e.report;
-        print_report_json(merge(merge(head, e.json_head), robot_json(r, robot)), r, prog);
+        // the joint points written by print_report_json as text, in the place robot_json leaves
+        print_report_json(merge(merge(head, e.json_head), robot_json(r, robot, false)), r, prog, &r.joints);
     } else {
         std::cout << e.text_head(prog);
         print_report(prog, r, brief);

@@ -277,11 +277,13 @@ void print_robot_report(const fanuc::Program& prog, const JointEditReport& r, co
     }
 }
 
-json robot_json(const JointEditReport& r, const RobotSetup& s) {
+json robot_json(const JointEditReport& r, const RobotSetup& s, bool joint_points) {
     json robot = nullptr;
     if (s.options.robot) robot = {{"name", s.options.robot->name()}, {"group", s.options.robot_group}};
-    json joints = json::array();
-    for (const JointEditEntry& e : r.joints) joints.push_back(to_json(e));
+    json joints = joint_points ? json::array() : json(nullptr);
+    if (joint_points) {
+        for (const JointEditEntry& e : r.joints) joints.push_back(to_json(e));
+    }
     json axes = json::array();
     for (const fanuc::AxisOffsetResult& a : r.axes) axes.push_back(to_json(a));
     return {{"robot", robot}, {"joint_points", joints}, {"axis_offsets", axes}};

@@ -76,7 +76,8 @@ struct RobotSetup {
 void print_robot_report(const fanuc::Program& program, const fanuc::JointEditReport& r, const RobotSetup& setup,
                         bool brief);
 
-/// {"robot": {"name", "group"} or null, "joint_points": [...], "axis_offsets": [...]}.
-[[nodiscard]] json robot_json(const fanuc::JointEditReport& r, const RobotSetup& setup);
+/// {"robot": {"name", "group"} or null, "joint_points": [...], "axis_offsets": [...]}; without
+/// joint_points, "joint_points" is null, a place print_report_json fills from r.joints.
+[[nodiscard]] json robot_json(const fanuc::JointEditReport& r, const RobotSetup& setup, bool joint_points = true);
 
 }  // namespace cellframe::cli
