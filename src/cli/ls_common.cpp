@@ -86,7 +86,8 @@ StdoutBuffer::StdoutBuffer()
     : data_(std::make_unique_for_overwrite<char[]>(block_size + slack)),
       capacity_(block_size + slack),
       end_(data_.get()),
-      limit_(data_.get() + capacity_) {}
+      limit_(data_.get() + capacity_),
+      flush_at_(data_.get() + block_size) {}
 
 void StdoutBuffer::flush() {
     const auto n = end_ - data_.get();
@@ -103,6 +104,7 @@ void StdoutBuffer::make_room(std::size_t n) {
     capacity_ = n;
     end_ = data_.get();
     limit_ = data_.get() + capacity_;
+    flush_at_ = data_.get() + std::min(block_size, capacity_);
 }
 
 StdoutBuffer& StdoutBuffer::append_long(std::string_view s) {

@@ -8,11 +8,11 @@
 #include <cellframe/fanuc/ls.hpp>
 #include <cellframe/fanuc/ls_edit.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <concepts>
 #include <cstddef>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -101,8 +101,7 @@ public:
 
     StdoutBuffer& operator<<(std::string_view s) {
         if (s.size() > static_cast<std::size_t>(limit_ - end_)) return append_long(s);
-        if (!s.empty()) std::memcpy(end_, s.data(), s.size());
-        end_ += s.size();
+        end_ = std::copy_n(s.data(), s.size(), end_);
         return filled();
     }
     StdoutBuffer& operator<<(const std::string& s) { return *this << std::string_view(s); }
@@ -144,7 +143,7 @@ private:
     static constexpr std::size_t slack = std::size_t{1} << 12;
 
     StdoutBuffer& filled() {
-        if (static_cast<std::size_t>(end_ - data_.get()) >= block_size) flush();
+        if (end_ >= flush_at_) flush();
         return *this;
     }
     StdoutBuffer& append_long(std::string_view s);
@@ -154,7 +153,8 @@ private:
     std::unique_ptr<char[]> data_;
     std::size_t capacity_ = 0;
     char* end_ = nullptr;    ///< the end of what is collected
-    char* limit_ = nullptr;  ///< data_ + capacity_
+    char* limit_ = nullptr;     ///< data_ + capacity_
+    char* flush_at_ = nullptr;  ///< data_ + block_size (or capacity_, when grown beyond a block)
     std::size_t flushed_ = 0;
 };
 

@@ -70,9 +70,10 @@ void refuse_missing_uframes(const fanuc::Program& prog, const JointEditReport& r
         if (s.uframes_given.count(uf) == 0) missing[uf];
     }
     if (missing.empty()) return;
+    const PositionIndex index(prog);  // a lookup per converted point: no scan of the program each
     for (const JointEditEntry& e : r.joints) {
         if (!e.base_T_flange_before) continue;  // not converted
-        const auto* g = prog.find_position(e.point)->group(e.group);
+        const auto* g = index.find(e.point)->group(e.group);
         const auto it = missing.find(g->uframe.value_or(0));
         if (it != missing.end()) it->second.push_back(e.point);
     }
@@ -244,9 +245,10 @@ void print_robot_report(const fanuc::Program& prog, const JointEditReport& r, co
         if (left > 0) std::cout << ", " << left << " left as is (--skip-unsolved)";
         std::cout << "\n";
         if (!brief) {
+            const PositionIndex index(prog);  // a name per converted point: no scan of the program each
             for (const JointEditEntry& e : r.joints) {
                 if (!e.base_T_flange_before) continue;
-                std::cout << "  " << pad(point_name(prog, e.point), 18) << " GP" << e.group << "  "
+                std::cout << "  " << pad(point_name(index, e.point), 18) << " GP" << e.group << "  "
                           << status_text(e.status);
                 if (e.config) std::cout << "  CONFIG '" << e.config->to_string() << "'";
                 if (e.config_after && e.config && e.config_after->turns != e.config->turns) {
