@@ -175,7 +175,8 @@ TEST(FormatNumber, IntoABufferTheSameCharactersWithinTheLimit) {
             char* end = format_number_to(buf, v, d);
             ASSERT_LE(end - buf, static_cast<std::ptrdiff_t>(format_number_max_chars)) << v << " " << d;
             ASSERT_EQ(std::string(buf, end), format_number(v, d)) << std::hexfloat << v << " " << d;
-            ASSERT_TRUE(std::all_of(buf + format_number_max_chars, std::end(buf), [](char c) { return c == '#'; })) << v << " " << d;
+            ASSERT_TRUE(std::all_of(buf + format_number_max_chars, std::end(buf), [](char c) { return c == '#'; }))
+                << v << " " << d;
         }
     }
     char buf[format_number_max_chars];

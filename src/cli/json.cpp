@@ -394,9 +394,8 @@ void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc
         const std::size_t at = rest.find(joints_member);
         const std::size_t value_at = at + joints_member.size() - 4;  // "null"
         out << rest.substr(0, value_at);
-        append_top_level_array(out, joint_points->size(), [&](StdoutBuffer& o, std::size_t i) {
-            append_joint_entry_json(o, (*joint_points)[i]);
-        });
+        append_top_level_array(out, joint_points->size(),
+                               [&](StdoutBuffer& o, std::size_t i) { append_joint_entry_json(o, (*joint_points)[i]); });
         rest = rest.substr(value_at + 4);
     }
     out << rest << ",\n  \"entries\": ";

@@ -106,7 +106,12 @@ public:
     }
     StdoutBuffer& operator<<(const std::string& s) { return *this << std::string_view(s); }
     StdoutBuffer& operator<<(const char* s) { return *this << std::string_view(s); }
-    StdoutBuffer& operator<<(char c) { return put(1, [c](char* p) { *p = c; return p + 1; }); }
+    StdoutBuffer& operator<<(char c) {
+        return put(1, [c](char* p) {
+            *p = c;
+            return p + 1;
+        });
+    }
     /// An integer in decimal, as std::ostream writes it.
     template <std::integral T>
     requires(!std::same_as<T, char> && !std::same_as<T, bool>) StdoutBuffer& operator<<(T v) {
@@ -152,9 +157,9 @@ private:
 
     std::unique_ptr<char[]> data_;
     std::size_t capacity_ = 0;
-    char* end_ = nullptr;    ///< the end of what is collected
+    char* end_ = nullptr;       ///< the end of what is collected
     char* limit_ = nullptr;     ///< data_ + capacity_
-    char* flush_at_ = nullptr;  ///< data_ + block_size (or capacity_, when grown beyond a block)
+    char* flush_at_ = nullptr;  ///< data_ + block_size: a full block is written
     std::size_t flushed_ = 0;
 };
 
