@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -172,6 +174,30 @@ TextStats text_stats(const std::string& t) {
     return s;
 }
 
+/// The '\n' in `t`, a memchr from each to the next (std::count took 3 instructions a byte).
+std::size_t count_lf(std::string_view t) {
+    std::size_t n = 0;
+    const char* const end = t.data() + t.size();
+    for (const char* p = t.data(); p != end; ++p, ++n) {
+        p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        if (p == nullptr) break;
+    }
+    return n;
+}
+
+/// The bytes of `t` or-ed together (0x80 set when one is not ASCII), eight at a time.
+unsigned char high_bits(std::string_view t) {
+    std::uint64_t words = 0;
+    std::size_t i = 0;
+    for (; i + 8 <= t.size(); i += 8) {
+        std::uint64_t w = 0;
+        std::memcpy(&w, t.data() + i, 8);
+        words |= w;
+    }
+    for (; i < t.size(); ++i) words |= static_cast<unsigned char>(t[i]);
+    return (words & 0x8080808080808080ULL) != 0 ? 0x80 : 0;
+}
+
 /// text_stats(fanuc::to_ls_text(prog)) without building the text: `file`'s bytes in blocks (a
 /// program as read writes back byte-identical, the reader's first promise), a CR at a block's end
 /// counted with the next block. The whole text for what is not a regular file (a pipe is read once)
@@ -193,8 +219,8 @@ TextStats program_text_stats(const Program& prog, const std::string& file) {
                 ++(t.front() == '\n' ? s.crlf : s.cr);
                 pending_cr = false;
             }
-            total_lf += static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
-            for (const char c : t) high |= static_cast<unsigned char>(c);
+            total_lf += count_lf(t);
+            high |= high_bits(t);
             for (std::size_t i = t.find('\r'); i != std::string_view::npos; i = t.find('\r', i + 1)) {
                 if (i + 1 == t.size()) {
                     pending_cr = true;
