@@ -23,6 +23,8 @@
 
 namespace cellframe::cli {
 
+using namespace std::string_view_literals;
+
 std::string utf8(std::string_view bytes) {
     // valid UTF-8? (lead byte and continuation bytes; enough to keep JSON well-formed)
     bool valid = true;
@@ -230,7 +232,7 @@ bool plain_json_text(std::string_view s) noexcept {
 /// (plain_json_text) as it is, anything else through the library.
 void append_json_string(StdoutBuffer& out, std::string_view s) {
     if (plain_json_text(s)) {
-        out << "\"" << s << "\"";
+        out << "\""sv << s << "\""sv;
     } else {
         out << json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
     }
@@ -239,7 +241,7 @@ void append_json_string(StdoutBuffer& out, std::string_view s) {
 /// A string from a file (a comment) as to_json writes it: utf8(s) as dump() writes it.
 void append_json_file_text(StdoutBuffer& out, std::string_view s) {
     if (plain_json_text(s)) {
-        out << "\"" << s << "\"";  // ASCII: utf8(s) == s
+        out << "\""sv << s << "\""sv;  // ASCII: utf8(s) == s
     } else {
         append_json_string(out, utf8(s));
     }
@@ -259,59 +261,59 @@ void append_json_number(StdoutBuffer& out, double v) {
 /// to_json(Xyzwpr) as the value of a member of an element of a top-level array ("entries",
 /// "joint_points"): its members eight spaces in.
 void append_json_xyzwpr(StdoutBuffer& out, const Xyzwpr& v) {
-    out << "{\n        \"x\": ";
+    out << "{\n        \"x\": "sv;
     append_json_number(out, v.x);
-    out << ",\n        \"y\": ";
+    out << ",\n        \"y\": "sv;
     append_json_number(out, v.y);
-    out << ",\n        \"z\": ";
+    out << ",\n        \"z\": "sv;
     append_json_number(out, v.z);
-    out << ",\n        \"w\": ";
+    out << ",\n        \"w\": "sv;
     append_json_number(out, v.w);
-    out << ",\n        \"p\": ";
+    out << ",\n        \"p\": "sv;
     append_json_number(out, v.p);
-    out << ",\n        \"r\": ";
+    out << ",\n        \"r\": "sv;
     append_json_number(out, v.r);
-    out << "\n      }";
+    out << "\n      }"sv;
 }
 
 /// A json array of doubles (a std::vector<double> member) at the place of append_json_xyzwpr.
 void append_json_numbers(StdoutBuffer& out, const std::vector<double>& v) {
     if (v.empty()) {
-        out << "[]";
+        out << "[]"sv;
         return;
     }
-    out << "[";
+    out << "["sv;
     for (std::size_t i = 0; i < v.size(); ++i) {
-        out << (i == 0 ? "\n        " : ",\n        ");
+        out << (i == 0 ? "\n        "sv : ",\n        "sv);
         append_json_number(out, v[i]);
     }
-    out << "\n      ]";
+    out << "\n      ]"sv;
 }
 
 /// entry_json(e, p) as dump(2) writes it as an element of the document's "entries" (four spaces
 /// in), without building the json value: 100,000 entries of twelve numbers each.
 void append_entry_json(StdoutBuffer& out, const fanuc::EditEntry& e, const fanuc::Position* p) {
-    out << "    {\n      \"point\": " << e.point << ",\n      \"comment\": ";
+    out << "    {\n      \"point\": "sv << e.point << ",\n      \"comment\": "sv;
     if (p != nullptr && p->comment) {
         append_json_file_text(out, *p->comment);
     } else {
-        out << "null";
+        out << "null"sv;
     }
-    out << ",\n      \"group\": " << e.group << ",\n      \"status\": ";
+    out << ",\n      \"group\": "sv << e.group << ",\n      \"status\": "sv;
     append_json_string(out, fanuc::to_string(e.status));
     if (!e.reason.empty()) {
-        out << ",\n      \"reason\": ";
+        out << ",\n      \"reason\": "sv;
         append_json_string(out, e.reason);
     }
     if (e.before) {
-        out << ",\n      \"before\": ";
+        out << ",\n      \"before\": "sv;
         append_json_xyzwpr(out, *e.before);
     }
     if (e.after) {
-        out << ",\n      \"after\": ";
+        out << ",\n      \"after\": "sv;
         append_json_xyzwpr(out, *e.after);
     }
-    out << "\n    }";
+    out << "\n    }"sv;
 }
 
 /// to_json(e) as dump(2) writes it as an element of the document's "joint_points", without
