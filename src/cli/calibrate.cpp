@@ -866,13 +866,13 @@ void run_compensate(const CompensateOptions& o) {
                                  : report::program_edit_report(prog, r, report_info("ls compensate", o.file), what);
     const std::string written = finish_output(prog, out, o.out);
     if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
+    const MotionsNotEdited not_edited = motions_not_edited(prog);
     if (o.json) {
-        json head = {{"command", "ls compensate"},
-                     {"input", o.file},
-                     {"output", output_json(out, o.out)},
-                     {"calibration", o.calibration},
-                     {"robot", utf8(robot.name())}};
+        json head = {{"command", "ls compensate"},        {"input", o.file},
+                     {"output", output_json(out, o.out)}, {"calibration", o.calibration},
+                     {"robot", utf8(robot.name())},       {"motions_not_edited", to_json(not_edited)}};
         print_report_json(head, r, prog);
+        note_motions_not_edited(not_edited, "compensated");
         return;
     }
     std::cout << "Compensate " << printable(prog.name) << " (" << printable(o.file) << ") for the calibrated "
@@ -885,6 +885,7 @@ void run_compensate(const CompensateOptions& o) {
     }
     print_report(prog, r, o.brief);
     std::cout << written << "\n";
+    note_motions_not_edited(not_edited, "compensated");
 }
 
 }  // namespace

@@ -473,11 +473,25 @@ json to_json(const fanuc::Position& p) {
             {"groups", groups}};
 }
 
+namespace {
+
+/// "P", "PR" or "PAL": the "kind" of a motion target.
+const char* position_kind(fanuc::PositionRef::Kind kind) {
+    switch (kind) {
+        case fanuc::PositionRef::Kind::Point: return "P";
+        case fanuc::PositionRef::Kind::Register: return "PR";
+        case fanuc::PositionRef::Kind::Palletizing: return "PAL";
+    }
+    return "P";
+}
+
+}  // namespace
+
 json to_json(const fanuc::MotionTarget& t) {
     json offsets = json::array();
     for (const auto& off : t.offsets) offsets.push_back(utf8(offset_text(off)));
     return {{"position", utf8(t.position.text)},
-            {"kind", t.position.kind == fanuc::PositionRef::Kind::Point ? "P" : "PR"},
+            {"kind", position_kind(t.position.kind)},
             {"index", t.position.index ? json(*t.position.index) : json(nullptr)},
             {"offsets", offsets}};
 }
@@ -525,6 +539,7 @@ json to_json(const fanuc::ProgramSummary& s, const fanuc::Program& program) {
     j["C"] = counts[2];
     j["A"] = counts[3];
     j["to_register"] = s.register_motions;
+    j["to_palletizing"] = s.palletizing_motions;
     j["with_offset"] = s.offset_motions;
     j["with_tool_offset"] = s.tool_offset_motions;
     j["with_vision_offset"] = s.vision_offset_motions;

@@ -134,7 +134,8 @@ void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc
 /// {"number", "comment", "line", "groups": [...]}.
 [[nodiscard]] json to_json(const fanuc::Position& p);
 
-/// {"position": "P[3:pick]", "kind": "P" or "PR", "index", "offsets": ["Offset,PR[1]", ...]}.
+/// {"position": "P[3:pick]", "kind": "P", "PR" or "PAL" (PAL_n[...]: "index" is n), "index", "offsets":
+/// ["Offset,PR[1]", ...]}.
 [[nodiscard]] json to_json(const fanuc::MotionTarget& t);
 
 /// A motion line: {"line", "number", "type", "incremental", "targets", "active_frames": {"GPn":
@@ -151,7 +152,7 @@ void print_report_json(const json& head, const fanuc::EditReport& r, const fanuc
 [[nodiscard]] json to_json(const fanuc::GroupSummary& g, const std::vector<int>& uframes,
                            const std::vector<int>& utools);
 
-/// The "motions" object of `ls info`: {"total", "J", "L", "C", "A", "to_register", "with_offset",
+/// The "motions" object of `ls info`: {"total", "J", "L", "C", "A", "to_register", "to_palletizing", "with_offset",
 /// "with_tool_offset", "with_vision_offset", "incremental"}; the counts per motion type from
 /// `program`, the others from its summary.
 [[nodiscard]] json to_json(const fanuc::ProgramSummary& s, const fanuc::Program& program);

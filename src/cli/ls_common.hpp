@@ -231,6 +231,31 @@ void print_report(const fanuc::Program& program, const fanuc::EditReport& r, boo
 /// The note on stderr when an edit selected no taught Cartesian point.
 void note_nothing_changed(const fanuc::EditReport& r);
 
+/// The program's motions whose targets an edit of /POS cannot move (whatever the selection): to
+/// a position register PR[x], whose value is on the controller, and to a palletizing point
+/// PAL_n[...], whose position is in /APPL Palletizing[n] (kept verbatim, never edited).
+struct MotionsNotEdited {
+    std::size_t to_register = 0;             ///< motions with a PR[x] target
+    std::size_t to_palletizing = 0;          ///< motions with a PAL_n[...] target
+    std::vector<std::string> registers;      ///< the PR operands as written, each once, in file order
+    std::vector<std::string> pallet_points;  ///< the PAL operands as written, each once, in file order
+    std::set<int> palletizings;              ///< the n of PAL_n
+};
+
+/// The motions of `program` an edit of its points leaves going where they went (one pass over
+/// the instructions).
+[[nodiscard]] MotionsNotEdited motions_not_edited(const fanuc::Program& program);
+
+/// The "motions_not_edited" of an editing command's JSON: {"to_register": {"motions", "targets"},
+/// "to_palletizing": {"motions", "targets", "palletizing"}}.
+[[nodiscard]] json to_json(const MotionsNotEdited& m);
+
+/// One note on stderr for the motions to PR and one for those to palletizing points, if any:
+/// "cellframe: note: 2 motions go to palletizing points (PAL_1[A_1], PAL_1[BTM]) whose positions
+/// are in /APPL Palletizing[1]: they were not shifted; ...". `edited` says what the edit did to
+/// the points ("shifted", "transferred"); at most four operands are named.
+void note_motions_not_edited(const MotionsNotEdited& m, std::string_view edited);
+
 /// Writes the program (unless --dry-run) and returns the "Written to ..." / "Dry run: ..." line.
 [[nodiscard]] std::string finish_output(const fanuc::Program& program, const std::filesystem::path& out,
                                         const OutputOptions& o);

@@ -232,6 +232,72 @@ void note_nothing_changed(const EditReport& r) {
     }
 }
 
+MotionsNotEdited motions_not_edited(const Program& prog) {
+    MotionsNotEdited m;
+    std::set<std::string_view> seen;  // operand texts already listed (PR and PAL texts never coincide)
+    for (const auto& ins : prog.instructions) {
+        if (!ins.motion) continue;
+        bool reg = false, pal = false;
+        for (const auto& t : ins.motion->targets) {
+            const auto kind = t.position.kind;
+            if (kind == fanuc::PositionRef::Kind::Point) continue;
+            const bool is_pal = kind == fanuc::PositionRef::Kind::Palletizing;
+            (is_pal ? pal : reg) = true;
+            if (is_pal && t.position.index) m.palletizings.insert(*t.position.index);
+            if (seen.insert(t.position.text).second)
+                (is_pal ? m.pallet_points : m.registers).push_back(t.position.text);
+        }
+        m.to_register += reg ? 1 : 0;
+        m.to_palletizing += pal ? 1 : 0;
+    }
+    return m;
+}
+
+json to_json(const MotionsNotEdited& m) {
+    const auto texts = [](const std::vector<std::string>& v) {
+        json out = json::array();
+        for (const auto& t : v) out.push_back(utf8(t));
+        return out;
+    };
+    return {{"to_register", {{"motions", m.to_register}, {"targets", texts(m.registers)}}},
+            {"to_palletizing",
+             {{"motions", m.to_palletizing}, {"targets", texts(m.pallet_points)}, {"palletizing", m.palletizings}}}};
+}
+
+namespace {
+
+/// "PR[1], PR[5]": at most four operands, then ", ...".
+std::string operands_text(const std::vector<std::string>& v) {
+    constexpr std::size_t most = 4;
+    std::string out;
+    for (std::size_t i = 0; i < v.size() && i < most; ++i) out += (i == 0 ? "" : ", ") + printable(v[i]);
+    if (v.size() > most) out += ", ...";
+    return out;
+}
+
+}  // namespace
+
+void note_motions_not_edited(const MotionsNotEdited& m, std::string_view edited) {
+    const auto motions = [](std::size_t n) { return message(n, n == 1 ? " motion goes" : " motions go"); };
+    if (m.to_palletizing > 0) {
+        const bool one = m.pallet_points.size() == 1;
+        std::string where;
+        for (int n : m.palletizings) where += (where.empty() ? " " : ", ") + message("Palletizing[", n, "]");
+        std::cerr << "cellframe: note: " << motions(m.to_palletizing)
+                  << (one ? " to a palletizing point (" : " to palletizing points (") << operands_text(m.pallet_points)
+                  << (one ? ") whose position is" : ") whose positions are") << " in /APPL" << where << ": "
+                  << (one ? "it was" : "they were") << " not " << edited
+                  << "; change the pallet's points on the controller or re-teach them\n";
+    }
+    if (m.to_register > 0) {
+        const bool one = m.registers.size() == 1;
+        std::cerr << "cellframe: note: " << motions(m.to_register)
+                  << (one ? " to a position register (" : " to position registers (") << operands_text(m.registers)
+                  << (one ? "): its value is" : "): their values are") << " on the controller, not in the program, and "
+                  << (one ? "was" : "were") << " not " << edited << "\n";
+    }
+}
+
 std::string finish_output(const Program& prog, const std::filesystem::path& out, const OutputOptions& o) {
     if (o.dry_run) return "Dry run: nothing written.";
     const fanuc::WriteResult r = write_program(prog, out, o);
@@ -260,6 +326,7 @@ struct FrameEdit {
     std::function<std::string(const Program&)> text_head;  ///< the text report's first lines
     /// The stderr note when --all-frames let the edit span several UFs (UTs), given their numbers.
     std::function<std::string(const std::set<int>&)> several_frames_note;
+    std::string edited;                      ///< what the edit did to the points, for the notes: "shifted"
     std::string report;                      ///< --report FILE.html (empty: none)
     report::ProgramEditOptions report_what;  ///< the edit in words and its offset, for the report
 };
@@ -294,13 +361,16 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
     const std::string report_written =
         e.report.empty() ? std::string() : write_report(e.report, html, out_options.force);
     const std::set<int> frames = edited_frames(prog, r, e.scope == fanuc::FrameScope::OneUframe);
+    const MotionsNotEdited not_edited = motions_not_edited(prog);
     progress.done();
 
     if (as_json) {
         json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
         if (!e.report.empty()) head["report"] = e.report;
+        head = merge(merge(head, e.json_head), robot_json(r, robot, false));
+        head["motions_not_edited"] = to_json(not_edited);
         // the joint points written by print_report_json as text, in the place robot_json leaves
-        print_report_json(merge(merge(head, e.json_head), robot_json(r, robot, false)), r, prog, &r.joints);
+        print_report_json(head, r, prog, &r.joints);
     } else {
         std::cout << e.text_head(prog);
         print_report(prog, r, brief);
@@ -310,6 +380,7 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
     if (!report_written.empty()) std::cerr << "cellframe: " << printable(report_written) << "\n";
     if (frames.size() > 1) std::cerr << "cellframe: note: " << e.several_frames_note(frames) << "\n";
     note_nothing_changed(r);
+    note_motions_not_edited(not_edited, e.edited);
 }
 
 // ---- ls shift -----------------------------------------------------------------------------------
@@ -359,6 +430,7 @@ void run_shift(const ShiftOptions& o) {
     e.several_frames_note = [](const std::set<int>& ufs) {
         return "--all-frames: the same offset was applied in UF " + join_ints(ufs, " and UF ");
     };
+    e.edited = "shifted";
     e.report = o.report;
     e.report_what.edit = "frame offset P' = O * P in each point's own UF (from the " + how + ")";
     e.report_what.offset = O;
@@ -399,6 +471,7 @@ void run_tool_shift(const ToolShiftOptions& o) {
         return "--all-frames: the points of UT " + join_ints(uts, " and UT ") +
                " were all rewritten for the same tool change";
     };
+    e.edited = "rewritten for the new tool";
     e.report = o.report;
     e.report_what.edit = "tool shift P' = P * new^-1 * old in each point's tool frame";
     e.report_what.offset = X;

@@ -427,11 +427,10 @@ void run_info(const InfoOptions& o) {
     const auto types = count_motion_types(prog);
     out << "  /MN           " << prog.instructions.size() << " instructions, " << summary.motions << " motions (J "
         << types[0] << ", L " << types[1] << ", C " << types[2] << ", A " << types[3] << ")";
-    const std::pair<std::size_t, const char*> extra[] = {{summary.register_motions, "to a PR"},
-                                                         {summary.offset_motions, "with Offset"},
-                                                         {summary.tool_offset_motions, "with Tool_Offset"},
-                                                         {summary.vision_offset_motions, "with VOFFSET"},
-                                                         {summary.incremental_motions, "INC"}};
+    const std::pair<std::size_t, const char*> extra[] = {
+        {summary.register_motions, "to a PR"},           {summary.palletizing_motions, "to a palletizing point"},
+        {summary.offset_motions, "with Offset"},         {summary.tool_offset_motions, "with Tool_Offset"},
+        {summary.vision_offset_motions, "with VOFFSET"}, {summary.incremental_motions, "INC"}};
     for (const auto& [n, what] : extra) {
         if (n > 0) out << ", " << n << " " << what;
     }

@@ -246,6 +246,7 @@ void run_transfer(const TransferOptions& o) {
                                  : report::program_edit_report(prog, r, report_info("ls transfer", o.file), what);
     const std::string written = finish_output(prog, out, o.out);
     if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
+    const MotionsNotEdited not_edited = motions_not_edited(prog);
 
     if (o.json) {
         json j = {{"command", "ls transfer"}, {"input", o.file}, {"output", output_json(out, o.out)}};
@@ -253,12 +254,14 @@ void run_transfer(const TransferOptions& o) {
         json ufj = json::object();
         for (const auto& u : t.uframe_offsets) ufj[std::to_string(u.uframe)] = to_json(u.offset);
         j["uframe_offsets"] = ufj;
+        j["motions_not_edited"] = to_json(not_edited);
         j = merge(merge(j, to_json(r, prog)), robot_json(r, robot));
         for (auto& e : j["entries"]) {
             const auto it = sigma_of.find({e["point"].get<int>(), e["group"].get<int>()});
             if (it != sigma_of.end()) e["transfer_sigma_mm"] = it->second;
         }
         print_json(j);
+        note_motions_not_edited(not_edited, "transferred");
         return;
     }
     std::cout << "Transfer " << printable(prog.name) << " (" << printable(o.file)
@@ -288,6 +291,7 @@ void run_transfer(const TransferOptions& o) {
     print_robot_report(prog, r, robot, o.brief);
     std::cout << printable(written) << "\n";
     note_nothing_changed(r);
+    note_motions_not_edited(not_edited, "transferred");
 }
 
 }  // namespace

@@ -295,6 +295,7 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
         for (int uf : ufs) offsets.push_back({uf, cell_frame_offset(in.frames_a.uframe(uf), baseB_T_baseA)});
     }
     const std::string written = finish_output(prog, out, o);
+    const MotionsNotEdited not_edited = motions_not_edited(prog);
 
     if (in.json) {
         json head = {{"command", "ls transfer"},
@@ -310,7 +311,9 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
         json pts = json::array();
         for (const Visit& v : visits) pts.push_back(visit_json(v, prog));
         head["robot_b_points"] = pts;
+        head["motions_not_edited"] = to_json(not_edited);
         print_json(merge(head, to_json(report, prog)));
+        note_motions_not_edited(not_edited, "transferred");
         return;
     }
     std::cout << "Transfer " << printable(prog.name) << " (" << printable(in.file) << ") from robot A ("
@@ -358,6 +361,7 @@ void run_calibrated_transfer(fanuc::Program& prog, const CalibratedTransferInput
         }
     }
     std::cout << printable(written) << "\n";
+    note_motions_not_edited(not_edited, "transferred");
 }
 
 }  // namespace cellframe::cli

@@ -485,9 +485,12 @@ void run_vision_offset(const VisionOffsetOptions& o) {
     const std::string written = finish_output(prog, out, o.out);
     if (!o.report.empty()) std::cerr << "cellframe: " << printable(write_report(o.report, html, o.out.force)) << "\n";
     const std::set<int> frames = edited_frames(prog, report, !r.tool_offset);
+    const MotionsNotEdited not_edited = motions_not_edited(prog);
     if (o.json) {
-        print_report_json(merge(result_json(r, o), {{"input", o.apply}, {"output", output_json(out, o.out)}}), report,
-                          prog);
+        print_report_json(merge(result_json(r, o), {{"input", o.apply},
+                                                    {"output", output_json(out, o.out)},
+                                                    {"motions_not_edited", to_json(not_edited)}}),
+                          report, prog);
     } else {
         print_result(r, o);
         std::cout << "Apply to " << printable(prog.name) << " (" << printable(o.apply) << "): " << composition(r)
@@ -500,6 +503,7 @@ void run_vision_offset(const VisionOffsetOptions& o) {
                   << join_ints(frames, r.tool_offset ? " and UT " : " and UF ") << "\n";
     }
     note_nothing_changed(report);
+    note_motions_not_edited(not_edited, "shifted");
 }
 
 // ---- vision grid (docs/cli.md, "Vision grid calibration") ----------------------------------------

@@ -237,9 +237,10 @@ ProgramSummary summarize(const Program& program) {
         if (!ins.motion) continue;
         const Motion& m = *ins.motion;
         ++s.motions;
-        bool reg = false, off = false, tool = false, vis = false;
+        bool reg = false, pal = false, off = false, tool = false, vis = false;
         for (const auto& t : m.targets) {
             if (t.position.kind == PositionRef::Kind::Register) reg = true;
+            if (t.position.kind == PositionRef::Kind::Palletizing) pal = true;
             if (t.position.kind == PositionRef::Kind::Point && t.position.index) used.push_back(*t.position.index);
             for (const auto& o : t.offsets) {
                 off = off || o.kind == MotionOffset::Kind::Offset;
@@ -248,6 +249,7 @@ ProgramSummary summarize(const Program& program) {
             }
         }
         s.register_motions += reg ? 1 : 0;
+        s.palletizing_motions += pal ? 1 : 0;
         s.offset_motions += off ? 1 : 0;
         s.tool_offset_motions += tool ? 1 : 0;
         s.vision_offset_motions += vis ? 1 : 0;

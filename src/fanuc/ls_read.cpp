@@ -385,8 +385,18 @@ private:
         if (current == MnLine::npos) return false;
         const Instruction& ins = prog_.instructions[current];
         if (!ins.motion || ins.motion->type != MotionType::Circular || ins.motion->targets.size() != 1) return false;
-        const std::string_view c = trim(content);
-        return c.substr(0, 2) == "P[" || c.substr(0, 3) == "PR[";
+        return operand_bracket(trim(content)) != std::string_view::npos;
+    }
+
+    /// The index of the '[' of the position operand `s` starts with — "P[" (1), "PR[" (2),
+    /// "PAL_n[" (after the digits) — or npos when it starts with none.
+    [[nodiscard]] static std::size_t operand_bracket(std::string_view s) noexcept {
+        if (s.substr(0, 2) == "P[") return 1;
+        if (s.substr(0, 3) == "PR[") return 2;
+        if (s.substr(0, 4) != "PAL_") return std::string_view::npos;
+        std::size_t j = 4;
+        while (j < s.size() && is_digit(s[j])) ++j;
+        return j > 4 && j < s.size() && s[j] == '[' ? j : std::string_view::npos;
     }
 
     /// Starts the instruction of mn_lines[li], whose ':' is at column index `colon`; returns its index.
@@ -422,8 +432,7 @@ private:
         if ((type != 'J' && type != 'L' && type != 'C' && type != 'A') || !is_blank(content[1])) return false;
         std::size_t i = 1;
         while (i < content.size() && is_blank(content[i])) ++i;
-        const std::string_view rest = content.substr(i);
-        if (!(rest.substr(0, 2) == "P[" || rest.substr(0, 3) == "PR[")) return false;
+        if (operand_bracket(content.substr(i)) == std::string_view::npos) return false;
         Motion& m = prog_.instructions.back().motion.emplace();
         m.type = static_cast<MotionType>(type);
         parse_target(content, i, li, col0, m);
@@ -433,29 +442,36 @@ private:
     void parse_motion_continuation(std::string_view content, std::size_t li, std::size_t col0, Motion& m) {
         std::size_t i = 0;
         while (i < content.size() && is_blank(content[i])) ++i;
-        const std::string_view rest = content.substr(i);
-        if (rest.substr(0, 2) == "P[" || rest.substr(0, 3) == "PR[") {
+        if (operand_bracket(content.substr(i)) != std::string_view::npos) {
             parse_target(content, i, li, col0, m);
         } else if (!m.targets.empty()) {
             parse_options(content, 0, m, m.targets.back());
         }
     }
 
-    /// content[i] starts "P[" or "PR[": parses the operand and the options after it.
+    /// content[i] starts "P[", "PR[" or "PAL_n[": parses the operand and the options after it.
     void parse_target(std::string_view content, std::size_t i, std::size_t li, std::size_t col0, Motion& m) {
-        const bool reg = content[i + 1] == 'R';
-        const std::size_t open = i + (reg ? 2 : 1);
+        const std::size_t open = i + operand_bracket(content.substr(i));
         const std::size_t close = matching_bracket(content, open);
         if (close == std::string_view::npos) {
             parse_fail(name_, prog_.mn_lines[li].source_line, col0 + open, "']' closing the position operand",
-                       "the end of the line", "the motion's P[...] or PR[...] is not closed");
+                       "the end of the line",
+                       open - i > 2 ? "the motion's PAL_n[...] is not closed"
+                                    : "the motion's P[...] or PR[...] is not closed");
         }
         MotionTarget& target = m.targets.emplace_back();
         target.mn_line = li;
-        target.position.kind = reg ? PositionRef::Kind::Register : PositionRef::Kind::Point;
         target.position.text.assign(content.substr(i, close + 1 - i));
-        split_operand(content.substr(open + 1, close - open - 1), target.position.index, target.position.group,
-                      target.position.comment);
+        const std::string_view inside = content.substr(open + 1, close - open - 1);
+        if (open - i > 2) {
+            // PAL_n[A_1]: n is the palletizing, the inside names one of its points (kept as written)
+            target.position.kind = PositionRef::Kind::Palletizing;
+            target.position.index = parse_uint(content.substr(i + 4, open - i - 4));
+            target.position.comment.assign(inside);
+        } else {
+            target.position.kind = open - i == 2 ? PositionRef::Kind::Register : PositionRef::Kind::Point;
+            split_operand(inside, target.position.index, target.position.group, target.position.comment);
+        }
         parse_options(content, close + 1, m, target);
     }
 

@@ -250,6 +250,8 @@ void bind_core_ls(py::module_& parent) {
         .def_readonly("instructions", &ProgramSummary::instructions)
         .def_readonly("motions", &ProgramSummary::motions)
         .def_readonly("register_motions", &ProgramSummary::register_motions)
+        .def_readonly("palletizing_motions", &ProgramSummary::palletizing_motions,
+                      "motions to a palletizing point PAL_n[...] (taught in /APPL)")
         .def_readonly("offset_motions", &ProgramSummary::offset_motions)
         .def_readonly("tool_offset_motions", &ProgramSummary::tool_offset_motions)
         .def_readonly("vision_offset_motions", &ProgramSummary::vision_offset_motions)

@@ -472,8 +472,8 @@ class fanuc:
         group: int; cartesian: int; joint: int; untaught: int; frames: List[Tuple[int, int]]
     class ProgramSummary:
         positions: int; groups: List[fanuc.GroupSummary]; instructions: int; motions: int
-        register_motions: int; offset_motions: int; tool_offset_motions: int; vision_offset_motions: int
-        incremental_motions: int; unused_points: List[int]; undefined_points: List[int]
+        register_motions: int; palletizing_motions: int; offset_motions: int; tool_offset_motions: int
+        vision_offset_motions: int; incremental_motions: int; unused_points: List[int]; undefined_points: List[int]
         frame_mismatches: List[fanuc.FrameMismatch]
     class Program:
         name: str

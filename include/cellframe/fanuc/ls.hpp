@@ -76,14 +76,24 @@ enum class MotionType : char {
     CircularArc = 'A',  ///< A: circular arc through consecutive A points
 };
 
-/// A position operand: P[n] (a point of /POS) or PR[n] (a position register), as written.
+/// A position operand: P[n] (a point of /POS), PR[n] (a position register) or PAL_n[...] (a point
+/// of palletizing n), as written.
 struct PositionRef {
-    enum class Kind { Point, Register };
+    enum class Kind {
+        Point,        ///< P[n]: a point of /POS
+        Register,     ///< PR[n]: a position register, whose value is on the controller, not in the program
+        Palletizing,  ///< PAL_n[A_1], PAL_n[BTM], PAL_n[R_1]: a point of palletizing n, taught in /APPL
+                      ///< Palletizing[n] (kept verbatim in Program::appl_lines), not in /POS
+    };
     Kind kind = Kind::Point;
-    std::optional<int> index;  ///< n; nullopt for an indirect index such as PR[R[3]] or PR[AR[1]]
+    /// P[n], PR[n]: n; nullopt for an indirect index such as PR[R[3]] or PR[AR[1]]. PAL_n[...]: the
+    /// palletizing number n.
+    std::optional<int> index;
     std::optional<int> group;  ///< the group of PR[GP2:5]; nullopt when not given
-    std::string comment;       ///< the text after ':' in P[1:HOME]
-    std::string text;          ///< the operand exactly as written, e.g. "PR[22:offset Z30]"
+    /// P[1:HOME], PR[2:HOME]: the text after ':' ("HOME"). PAL_n[...]: the pallet point, the whole
+    /// text inside the brackets as written: "A_1" (approach), "BTM" (bottom), "R_1" (retreat), "1,1,1".
+    std::string comment;
+    std::string text;  ///< the operand exactly as written, e.g. "PR[22:offset Z30]", "PAL_1[A_1]"
 };
 
 /// A register operand of an option: PR[n] of Offset/Tool_Offset, VR[n] of VOFFSET.
@@ -440,7 +450,7 @@ struct FrameMismatch {
     int active_frame = 0;  ///< the UFRAME_NUM / UTOOL_NUM active at the motion
 };
 
-/// Motions of Cartesian P[n] points (not PR, not joint points, which need no frame conversion)
+/// Motions of Cartesian P[n] points (not PR, not PAL_n[...], not joint points, which need no frame conversion)
 /// whose taught UF/UT differ from the statically known active UFRAME_NUM / UTOOL_NUM (only
 /// ActiveFrame::State::Number is compared).
 [[nodiscard]] std::vector<FrameMismatch> find_frame_mismatches(const Program& program);
@@ -473,6 +483,7 @@ struct ProgramSummary {
     std::size_t instructions = 0;
     std::size_t motions = 0;                      ///< J / L / C / A instructions
     std::size_t register_motions = 0;             ///< motions to a PR[x]
+    std::size_t palletizing_motions = 0;          ///< motions to a palletizing point PAL_n[...]
     std::size_t offset_motions = 0;               ///< with Offset
     std::size_t tool_offset_motions = 0;          ///< with Tool_Offset
     std::size_t vision_offset_motions = 0;        ///< with VOFFSET
