@@ -40,6 +40,8 @@ if(TARGET cellframe_cli)
   endforeach()
   # the CSV reader of every command: dialects, headers and kinds, limits, 300,000 touches (issue 13)
   cellframe_add_cli_test(csv csv.cmake)
+  # motions to palletizing points and position registers: counted by ls info, named by the edits
+  cellframe_add_cli_test(ls_not_edited ls_not_edited.cmake)
   # joint points and extended axes of the editing commands (--robot, --axis-offset, ...)
   cellframe_add_cli_test(ls_joint ls_joint.cmake)
   # vision offsets against simulated cells, and the help of `vision` and `vision offset`

@@ -561,6 +561,84 @@ TEST(LsModel, SummaryForInfo) {
     EXPECT_EQ(mm[0].active_frame, 3);
 }
 
+TEST(LsModel, PalletizingMotionsGoToPointsOfAppNotOfPos) {
+    // PAL_n[...] operands: the points of palletizing n, taught in /APPL Palletizing[n], not in /POS
+    const Program prog = read_ls(fixture("pallet_stack.ls"));
+    ASSERT_EQ(prog.instructions.size(), 8u);
+    const Motion& m5 = prog.instructions[4].motion.value();
+    EXPECT_EQ(m5.type, MotionType::Joint);
+    ASSERT_EQ(m5.targets.size(), 1u);
+    const PositionRef& a1 = m5.targets[0].position;
+    EXPECT_EQ(a1.kind, PositionRef::Kind::Palletizing);
+    EXPECT_EQ(a1.index, 1);  // the palletizing number
+    EXPECT_EQ(a1.comment, "A_1");
+    EXPECT_EQ(a1.text, "PAL_1[A_1]");
+    EXPECT_FALSE(a1.group.has_value());
+    const Motion& m6 = prog.instructions[5].motion.value();
+    EXPECT_EQ(m6.type, MotionType::Linear);
+    EXPECT_EQ(m6.targets.at(0).position.kind, PositionRef::Kind::Palletizing);
+    EXPECT_EQ(m6.targets.at(0).position.comment, "BTM");
+    EXPECT_EQ(m6.targets.at(0).position.text, "PAL_1[BTM]");
+    EXPECT_EQ(prog.instructions[5].uframe[0].number, 1);  // the frames apply to them as to any motion
+    // PALLETIZING-B_1 / -END_1 are no motions; the motions to P[1] are as before
+    EXPECT_FALSE(prog.instructions[3].motion.has_value());
+    EXPECT_FALSE(prog.instructions[6].motion.has_value());
+    EXPECT_EQ(prog.instructions[2].motion->targets.at(0).position.kind, PositionRef::Kind::Point);
+
+    const ProgramSummary s = summarize(prog);
+    EXPECT_EQ(s.motions, 4u);
+    EXPECT_EQ(s.palletizing_motions, 2u);
+    EXPECT_EQ(s.register_motions, 0u);
+    EXPECT_TRUE(s.unused_points.empty());     // P[1] is used
+    EXPECT_TRUE(s.undefined_points.empty());  // PAL_1[...] are not P[1] of /POS
+    EXPECT_TRUE(s.frame_mismatches.empty());
+    EXPECT_TRUE(incremental_points(prog).empty());
+    // the /APPL block is kept as found, its pallet points included
+    ASSERT_FALSE(prog.appl_lines.empty());
+    EXPECT_EQ(prog.appl_lines[1].text, "Palletizing[1];");
+    EXPECT_EQ(prog.positions.size(), 1u);
+}
+
+TEST(LsModel, PalletizingOperandsInEveryMotionForm) {
+    const std::string text =
+        "/PROG  T\n/MN\n"
+        "   1:C PAL_2[A_1] Offset,PR[3]   \n"
+        "    :  PAL_2[1,1,1] 100mm/sec FINE    ;\n"
+        "   2:A PAL_12[R_1] 100mm/sec CNT100    ;\n"
+        "   3:L PAL_1[BTM] 100mm/sec FINE INC   ;\n"
+        "   4:J PAL_[A_1] 50% FINE    ;\n"  // no palletizing number: not a motion cellframe knows
+        "   5:J PR[4] 50% FINE    ;\n"
+        "/POS\n/END\n";
+    const Program prog = parse_ls(text, "pal.ls");
+    EXPECT_EQ(to_ls_text(prog), text);
+    const Motion& c = prog.instructions.at(0).motion.value();
+    EXPECT_EQ(c.type, MotionType::Circular);
+    ASSERT_EQ(c.targets.size(), 2u);
+    EXPECT_EQ(c.targets[0].position.kind, PositionRef::Kind::Palletizing);
+    EXPECT_EQ(c.targets[0].position.index, 2);
+    ASSERT_EQ(c.targets[0].offsets.size(), 1u);
+    EXPECT_EQ(c.targets[0].offsets[0].reg->index, 3);
+    EXPECT_EQ(c.targets[1].position.kind, PositionRef::Kind::Palletizing);
+    EXPECT_EQ(c.targets[1].position.comment, "1,1,1");
+    EXPECT_EQ(c.targets[1].mn_line, prog.instructions[0].first_mn_line + 1);
+    const PositionRef& r1 = prog.instructions.at(1).motion.value().targets.at(0).position;
+    EXPECT_EQ(r1.index, 12);
+    EXPECT_EQ(r1.comment, "R_1");
+    EXPECT_TRUE(prog.instructions.at(2).motion->incremental);
+    EXPECT_FALSE(prog.instructions.at(3).motion.has_value());
+    const ProgramSummary s = summarize(prog);
+    EXPECT_EQ(s.motions, 4u);
+    EXPECT_EQ(s.palletizing_motions, 3u);
+    EXPECT_EQ(s.register_motions, 1u);
+    EXPECT_EQ(s.incremental_motions, 1u);
+    EXPECT_TRUE(incremental_points(prog).empty());  // an INC motion to a PAL point uses no P[n]
+    EXPECT_TRUE(s.undefined_points.empty());
+
+    EXPECT_CELLFRAME_ERROR((void)parse_ls("/PROG X\n/MN\n   1:L PAL_1[BTM 100mm/sec FINE ;\n/END\n", "e.ls"),
+                           ErrorCode::ParseError,
+                           {"e.ls:3:13:", "expected ']' closing the position operand", "PAL_n[...] is not closed"});
+}
+
 TEST(LsModel, UnreadableConfigTextIsKeptAsFound) {
     // e.g. a 4-axis robot's shorter CONFIG: kept as bytes, not interpreted, written as found
     const std::string text = one_point(

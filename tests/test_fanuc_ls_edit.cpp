@@ -402,6 +402,18 @@ TEST(LsEdit, UnreadableConfigTextIsLeftAloneByEdits) {
         std::string::npos);
 }
 
+TEST(LsEdit, EditsLeaveThePalletizingPointsOfApplAsTheyAre) {
+    // a moved fixture in UF 1: P[1] moves, the pallet points of /APPL (also UF 1) are not edited
+    const std::string bytes = read_bytes(fixture("pallet_stack.ls"));
+    Program prog = parse_ls(bytes, "pallet_stack.ls");
+    const EditReport r = shift(prog, Pose::from_xyzwpr({10.0, 0.0, 0.0, 0.0, 0.0, 0.0}), PointSelection{});
+    EXPECT_EQ(r.count(EditStatus::Changed), 1u);
+    const std::string out = to_ls_text(prog);
+    const auto appl_end = [](const std::string& t) { return t.substr(0, t.find("/MN")); };
+    EXPECT_EQ(appl_end(out), appl_end(bytes));  // /APPL, its P [1,1,1], P [A_1], P [BTM], byte for byte
+    EXPECT_NE(out.find("X =   260.000  mm"), std::string::npos);
+}
+
 TEST(LsEdit, CommentsAndBadEdits) {
     Program prog = read_ls(fixture("basic_cartesian.ls"));
     PointSelection sel;

@@ -51,6 +51,19 @@ def test_inspect_a_program(ls_dir):
     s = prog.summary()
     assert s.positions == 7 and s.groups[0].cartesian == 7 and s.offset_motions >= 1
     assert "UFRAME_NUM=1" in prog.instructions[1]
+    assert s.register_motions == 1 and s.palletizing_motions == 0
+
+
+def test_palletizing_motions_are_counted_and_their_points_not_shifted(ls_dir):
+    src = ls_dir / "pallet_stack.ls"
+    prog = fanuc.read_ls(src)
+    s = prog.summary()
+    assert (s.motions, s.palletizing_motions, s.register_motions) == (4, 2, 0)
+    assert s.undefined_points == [] and s.unused_points == []
+    report = fanuc.shift(prog, cf.Pose.from_xyzwpr([10, 0, 0, 0, 0, 0]))
+    assert report.count(fanuc.EditStatus.Changed) == 1
+    before, after = src.read_bytes(), fanuc.to_ls_bytes(prog)
+    assert after[: after.index(b"/MN")] == before[: before.index(b"/MN")]  # /APPL as it was
 
 
 def test_shift_is_o_times_p_for_every_point(ls_dir, tmp_path):

@@ -6,6 +6,13 @@
 /// identified robot (§5) and transfer to another calibrated robot (§5). Every edit keeps the bytes
 /// of what it does not change (fanuc/ls.hpp's lossless policy). The program model, reading and
 /// writing are fanuc/ls.hpp.
+///
+/// What no edit here moves: the edits change the points of /POS only. A motion to a position
+/// register (PositionRef::Kind::Register, PR[x]) goes where the controller's register says, and
+/// a motion to a palletizing point (PositionRef::Kind::Palletizing, PAL_n[A_1], PAL_n[BTM], ...)
+/// where its /APPL Palletizing[n] block says: those blocks are kept verbatim (Program::appl_lines)
+/// and never edited, and such motions go where they went. summarize() counts them
+/// (register_motions, palletizing_motions); the `cellframe ls` commands name them in a note.
 
 #include <cstddef>
 #include <functional>
