@@ -23,7 +23,7 @@ cf_json_equal("${j_out}" PAL motion_lines 1 targets 0 kind)
 cf_json_equal("${j_out}" 1 motion_lines 1 targets 0 index)
 cf_json_equal("${j_out}" "PAL_1[BTM]" motion_lines 2 targets 0 position)
 cf_json_equal("${j_out}" P motion_lines 0 targets 0 kind)
-cf_json_equal("${j_out}" "[ ]" undefined_points)  # PAL_1[...] is no P[1] of /POS
+cf_json_equal("${j_out}" "[]" undefined_points)  # PAL_1[...] is no P[1] of /POS
 
 # -- ls shift of the pallet program (a moved fixture in UF 1): P[1] moves, the note names the pallet points
 cf_run(r ls shift ${PAL} --offset 10,0,0,0,0,0 --uframe 1 -o moved.ls --brief)
@@ -53,7 +53,7 @@ cf_json_equal("${j_out}" "PAL_1[A_1]" motions_not_edited to_palletizing targets 
 cf_json_equal("${j_out}" "PAL_1[BTM]" motions_not_edited to_palletizing targets 1)
 cf_json_equal("${j_out}" 1 motions_not_edited to_palletizing palletizing 0)
 cf_json_equal("${j_out}" 0 motions_not_edited to_register motions)
-cf_json_equal("${j_out}" "[ ]" motions_not_edited to_register targets)
+cf_json_equal("${j_out}" "[]" motions_not_edited to_register targets)
 # ... a selection that leaves P[1] out still names them (what the program does is unchanged)
 cf_run(r ls shift ${PAL} --offset 10,0,0,0,0,0 --uframe 1 --group 1 --dry-run --brief)
 cf_expect(r RC 0 ERR "2 motions go to palletizing points")
@@ -97,4 +97,4 @@ cf_run(j ls shift ${PICK} --offset 1,0,0,0,0,0 --uframe 1 --dry-run --json)
 cf_expect(j RC 0 EMPTY_ERR)
 cf_json_equal("${j_out}" 0 motions_not_edited to_register motions)
 cf_json_equal("${j_out}" 0 motions_not_edited to_palletizing motions)
-cf_json_equal("${j_out}" "[ ]" motions_not_edited to_palletizing palletizing)
+cf_json_equal("${j_out}" "[]" motions_not_edited to_palletizing palletizing)
