@@ -26,7 +26,7 @@
 namespace cellframe::fanuc {
 
 using ls_internal::parse_uint;
-using ls_internal::prints_same;
+using ls_internal::prints_same_as_written;
 using ls_internal::trim;
 
 namespace {
@@ -472,7 +472,7 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
                         for (std::size_t k = 0; k < out.extended_axes.size(); ++k)
                             nv.extended_axes[k].value = out.extended_axes[k];
                         const bool comment_changed = out.comment != in.comment;
-                        if (prints_same(nv, g) && !comment_changed) {
+                        if (prints_same_as_written(nv, g) && !comment_changed) {
                             e.status = EditStatus::Unchanged;
                         } else {
                             undo.write(g, std::move(nv));
@@ -515,7 +515,7 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
                         } else {
                             const Xyzwpr v =
                                 written_xyzwpr(out, in, g.xyzwpr, g.raw.empty() ? g.xyzwpr : g.original.xyzwpr);
-                            if (ls_internal::prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr)) {
+                            if (ls_internal::prints_same_xyzwpr_as_written(v, g)) {
                                 e.status = EditStatus::Unchanged;
                             } else {
                                 undo.write_pose(g, v);
@@ -551,7 +551,7 @@ EditReport edit_points_with(Program& program, const PointSelection& selection, c
                     for (std::size_t k = 0; k < out.extended_axes.size(); ++k)
                         nv.extended_axes[k].value = out.extended_axes[k];
                     const bool comment_changed = out.comment != in.comment;
-                    if (prints_same(nv, g) && !comment_changed) {
+                    if (prints_same_as_written(nv, g) && !comment_changed) {
                         e.status = EditStatus::Unchanged;
                     } else {
                         undo.write(g, std::move(nv));

@@ -361,6 +361,38 @@ inline std::optional<AxisName> axis_name(std::string_view w) noexcept {
 /// every value printing the same with 3 decimals).
 [[nodiscard]] bool prints_same(const GroupValues& a, const GroupValues& b);
 
+/// How one number of /POS was written: plain ("550.000", "-.000", "12.50", "7") with `decimals`
+/// digits after the point, or in exponent notation ("-4.710107e-01") with `decimals` digits after
+/// the mantissa's point, the exponent letter as found, a '+' before a non-negative exponent or
+/// not, and at least `exp_digits` exponent digits.
+struct NumberFormat {
+    std::uint8_t decimals = 3;
+    bool point = true;  ///< a '.' is written (plain "7" has none)
+    bool exponent = false;
+    char exp_letter = 'e';
+    bool exp_plus = true;
+    std::uint8_t exp_digits = 2;
+};
+
+/// The format of a number token as the reader accepted it (parse_ls_number).
+[[nodiscard]] NumberFormat number_format(std::string_view token) noexcept;
+
+/// Parses a /POS number: parse_number, or a decimal with an exponent ("0.000000e+00",
+/// "-4.710107E-01"). False for anything else.
+[[nodiscard]] bool parse_ls_number(std::string_view s, double& out) noexcept;
+
+/// True when a and b print the same in format f (every value that rounds to zero prints as zero,
+/// whatever its sign). Throws as the writer for a value that cannot be written.
+[[nodiscard]] bool prints_same_in(double a, double b, const NumberFormat& f);
+
+/// prints_same for the new values `nv` of a group and the group g as read: every value compared
+/// in the format of its token in g.raw (3 decimals for a group not read from a file), so that
+/// Unchanged means that the writer writes the same text.
+[[nodiscard]] bool prints_same_as_written(const GroupValues& nv, const PositionGroup& g);
+
+/// prints_same_xyzwpr for new X Y Z W P R of g, in the formats of g's tokens.
+[[nodiscard]] bool prints_same_xyzwpr_as_written(const Xyzwpr& v, const PositionGroup& g);
+
 /// prints_same for two groups that differ in X Y Z W P R only: every value not flagged in
 /// `untaught` prints the same (and throws as prints_same for a value that cannot be written).
 [[nodiscard]] bool prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std::array<bool, 6>& untaught);

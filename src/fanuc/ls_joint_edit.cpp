@@ -521,7 +521,7 @@ void check_axis_offsets(const Program& program, const EditReport& probe, const J
 
 /// Writes `nv` into g unless it prints as g does; returns the status.
 EditStatus write(PositionGroup& g, const GroupValues& nv) {
-    if (ls_internal::prints_same(nv, g)) return EditStatus::Unchanged;
+    if (ls_internal::prints_same_as_written(nv, g)) return EditStatus::Unchanged;
     static_cast<GroupValues&>(g) = nv;
     return EditStatus::Changed;
 }

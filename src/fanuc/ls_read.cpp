@@ -998,11 +998,19 @@ private:
                 const std::string_view num = c_.slice(a, c_.pos());
                 value_text = num;
                 if (c_.peek() == ',' && is_digit(c_.peek(1))) fail_decimal_comma(a, val_line, val_col);
+                bool parsed = false;
                 if ((c_.peek() == 'E' || c_.peek() == 'e') && !num.empty() &&
                     (is_digit(c_.peek(1)) || ((c_.peek(1) == '+' || c_.peek(1) == '-') && is_digit(c_.peek(2))))) {
-                    fail_exponent(a, val_line, val_col);
+                    // exponent notation (offline tools write "-4.710107e-01"): kept verbatim, and a
+                    // changed value is written in the same notation (docs/fanuc-ls.md)
+                    c_.skip_in_line(c_.peek(1) == '+' || c_.peek(1) == '-' ? 2 : 1);
+                    c_.skip_in_line(c_.span(is_digit));
+                    value_text = c_.slice(a, c_.pos());
+                    parsed = parse_ls_number(value_text, value);
+                } else {
+                    parsed = parse_number(num, value);
                 }
-                if (!parse_number(num, value)) {
+                if (!parsed) {
                     if (num.empty()) {
                         c_.fail_at(
                             val_line, val_col,
@@ -1012,7 +1020,7 @@ private:
                                             " has no value: a controller writes a number (550.000, -.063) "
                                             "or ******** for an untaught value"));
                     }
-                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w), quote_excerpt(num),
+                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w), quote_excerpt(value_text),
                                "values are written like 550.000, -.063 or ********");
                 }
             }
@@ -1119,20 +1127,6 @@ private:
                                          "); the file was saved by a program that writes decimal commas (a "
                                          "spreadsheet, or an editor set to a German or French locale) — copy it "
                                          "again from the controller, or replace the decimal commas in /POS by points"));
-    }
-
-    [[noreturn]] void fail_exponent(std::size_t a, std::size_t line, std::size_t column) const {
-        const std::string_view token = number_token(a);
-        double v = 0.0;
-        const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-        // the plain decimal only when a controller could hold it (format_ls_number refuses the rest)
-        const std::string plain = ec == std::errc() && std::abs(v) <= tol::max_length_mm
-                                      ? detail::message(" (", format_ls_number(v), ")")
-                                      : std::string();
-        c_.fail_cause_at(line, column,
-                         detail::message("exponent in '", token, "': FANUC writes plain decimals", plain,
-                                         "; the values were written by a spreadsheet or a script — copy the file "
-                                         "again from the controller, or write the values as plain decimals"));
     }
 
     Program& prog_;

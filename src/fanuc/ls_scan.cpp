@@ -5,7 +5,10 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <charconv>
+#include <cmath>
 #include <string_view>
+#include <system_error>
 
 #include "cellframe/core/error.hpp"
 #include "ls_internal.hpp"
@@ -120,6 +123,32 @@ void PosCursor::fail_cause(std::string_view cause) const {
 
 void PosCursor::fail_cause_at(std::size_t line, std::size_t column, std::string_view cause) const {
     parse_fail_cause(name_, line, column, cause);
+}
+
+bool parse_ls_number(std::string_view s, double& out) noexcept {
+    if (parse_number(s, out)) return true;
+    // [sign] digits [. digits] (e|E) [sign] digits, at least one mantissa digit
+    std::size_t i = 0;
+    bool neg = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
+    const std::size_t mantissa = i;
+    std::size_t digits = 0;
+    while (i < s.size() && is_digit(s[i])) ++i, ++digits;
+    if (i < s.size() && s[i] == '.') {
+        ++i;
+        while (i < s.size() && is_digit(s[i])) ++i, ++digits;
+    }
+    if (digits == 0 || i == s.size() || (s[i] != 'e' && s[i] != 'E')) return false;
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    const std::size_t exp_digits = i;
+    while (i < s.size() && is_digit(s[i])) ++i;
+    if (i == exp_digits || i != s.size()) return false;
+    double v = 0.0;
+    const auto [p, ec] = std::from_chars(s.data() + mantissa, s.data() + s.size(), v, std::chars_format::scientific);
+    if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return false;
+    out = neg ? -v : v;
+    return true;
 }
 
 }  // namespace cellframe::fanuc::ls_internal

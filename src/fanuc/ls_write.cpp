@@ -190,6 +190,324 @@ bool prints_same_axes(const std::vector<AxisValue>& a, const std::vector<AxisVal
     return true;
 }
 
+
+// ---- numbers in the format of their token (groups read from a file) ----------------------------
+
+using ls_internal::NumberFormat;
+
+/// The text of a value in the format of its token, as controllers write a changed value: plain
+/// with the token's decimals, the leading zero of 0 < |v| < 1 dropped (".215", "-.063"), exact 0
+/// as "0.000" and a non-zero value that rounds to zero with its sign (".000", "-.000"); or in
+/// exponent notation with the token's mantissa digits, exponent letter, '+' and exponent digits.
+/// `buf` has 64 bytes; returns the text in it. Throws as check_value.
+std::string_view format_in(double v, const NumberFormat& f, char* buf) {
+    check_value(v);
+    char* const end = buf + 64;
+    if (!f.exponent && f.decimals == 3 && f.point) {
+        const std::int64_t key = print_key(v);
+        if (key == 0 && v != 0.0) {
+            const std::string_view z = std::signbit(v) ? "-.000" : ".000";
+            std::memcpy(buf, z.data(), z.size());
+            return {buf, z.size()};
+        }
+        const char* s = put_number_before(end, key);
+        return {s, static_cast<std::size_t>(end - s)};
+    }
+    if (!f.exponent) {
+        const auto r = std::to_chars(buf + 1, end, v == 0.0 ? 0.0 : v, std::chars_format::fixed, f.decimals);
+        char* s = buf + 1;
+        char* e = r.ptr;
+        // drop the leading zero before the point (".5", "-.000"), as controllers write it
+        if (v != 0.0) {
+            const bool neg = *s == '-';
+            char* digit = neg ? s + 1 : s;
+            if (digit[0] == '0' && digit + 1 < e && digit[1] == '.') {
+                if (neg) {
+                    digit[0] = '-';
+                    s = digit;
+                } else {
+                    s = digit + 1;
+                }
+            }
+        }
+        if (f.point && f.decimals == 0) *e++ = '.';
+        return {s, static_cast<std::size_t>(e - s)};
+    }
+    // exponent notation: the mantissa as printf's %.*e writes it, then the exponent as the token's
+    char tmp[64];
+    const int n = std::snprintf(tmp, sizeof tmp, "%.*e", static_cast<int>(f.decimals), v == 0.0 ? 0.0 : v);
+    const std::string_view t(tmp, static_cast<std::size_t>(n));
+    const std::size_t epos = t.find('e');
+    const std::string_view mantissa = t.substr(0, epos);
+    const int exp10 = std::atoi(tmp + epos + 1);
+    char* p = buf;
+    std::memcpy(p, mantissa.data(), mantissa.size());
+    p += mantissa.size();
+    if (f.point && f.decimals == 0) *p++ = '.';
+    *p++ = f.exp_letter;
+    if (exp10 < 0) {
+        *p++ = '-';
+    } else if (f.exp_plus) {
+        *p++ = '+';
+    }
+    char digits[8];
+    const auto dr = std::to_chars(digits, digits + sizeof digits, exp10 < 0 ? -exp10 : exp10);
+    const auto nd = static_cast<std::size_t>(dr.ptr - digits);
+    for (std::size_t k = nd; k < f.exp_digits; ++k) *p++ = '0';
+    std::memcpy(p, digits, nd);
+    p += nd;
+    return {buf, static_cast<std::size_t>(p - buf)};
+}
+
+/// What a plain value prints as with `decimals` (≠ 3) digits, as a comparable text: the text of
+/// to_chars, without the sign when every digit is zero (all values that round to zero are zero).
+std::string_view plain_key(double v, int decimals, char* buf) {
+    const auto r = std::to_chars(buf, buf + 64, v, std::chars_format::fixed, decimals);
+    std::string_view s(buf, static_cast<std::size_t>(r.ptr - buf));
+    if (!s.empty() && s.front() == '-' && s.find_first_of("123456789") == std::string_view::npos) s.remove_prefix(1);
+    return s;
+}
+
+// ---- the tokens of a group's raw text ----------------------------------------------------------
+
+/// Slots of the tokens of a group: X..R (0..5) or J1..J9 (0..8), E1..E3 (9..11), UF, UT, CONFIG.
+constexpr int slot_extended = 9;
+constexpr int slot_uf = 12;
+constexpr int slot_ut = 13;
+constexpr int slot_config = 14;
+constexpr int slot_count = 15;
+
+/// One token of a group's raw: its field (from just after '=' or ':', blanks included, or the
+/// CONFIG text between the quotes), where the number starts and where it ends.
+struct RawToken {
+    std::uint32_t field = 0;
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+    std::int8_t slot = -1;
+    bool stars = false;
+};
+
+/// The tokens of a group's raw text in file order, and the index of each slot's (-1: none).
+struct RawTokens {
+    std::array<RawToken, slot_count> token{};
+    std::array<std::int8_t, slot_count> of_slot{};
+    std::size_t count = 0;
+};
+
+constexpr bool is_number_char(char c) noexcept { return ls_internal::is_digit(c) || c == '.' || c == '-' || c == '+'; }
+
+/// Scans a group's raw text as the reader accepted it. False when the text is not as expected (the
+/// caller then writes the group regenerated).
+bool scan_raw(std::string_view raw, RawTokens& out) {
+    using ls_internal::is_alpha;
+    using ls_internal::is_blank;
+    using ls_internal::is_digit;
+    using ls_internal::is_word;
+    using ls_internal::is_ws;
+    using ls_internal::upper;
+    out.of_slot.fill(-1);
+    out.count = 0;
+    const std::size_t n = raw.size();
+    std::size_t i = 0;
+    auto skip_ws = [&] {
+        while (i < n && is_ws(raw[i])) ++i;
+    };
+    auto skip_blanks = [&] {
+        while (i < n && is_blank(raw[i])) ++i;
+    };
+    auto add = [&](int slot, std::size_t field, std::size_t begin, std::size_t end, bool stars) {
+        if (out.count == out.token.size() || out.of_slot[static_cast<std::size_t>(slot)] >= 0) return false;
+        out.of_slot[static_cast<std::size_t>(slot)] = static_cast<std::int8_t>(out.count);
+        out.token[out.count++] = {static_cast<std::uint32_t>(field), static_cast<std::uint32_t>(begin),
+                                  static_cast<std::uint32_t>(end), static_cast<std::int8_t>(slot), stars};
+        return true;
+    };
+    while (i < n && raw[i] != ':') ++i;  // "   GPk:"
+    if (i == n) return false;
+    ++i;
+    for (int slot : {slot_uf, slot_ut}) {
+        skip_ws();
+        if (i + 2 > n || upper(raw[i]) != 'U' || upper(raw[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
+        i += 2;
+        skip_blanks();
+        if (i == n || raw[i] != ':') return false;
+        ++i;
+        skip_blanks();
+        const std::size_t b = i;
+        if (i < n && upper(raw[i]) == 'F') {
+            ++i;
+        } else {
+            while (i < n && is_digit(raw[i])) ++i;
+        }
+        if (i == b || !add(slot, b, b, i, false)) return false;
+        skip_blanks();
+        if (i < n && raw[i] == ',') ++i;
+    }
+    skip_ws();
+    if (i < n && is_alpha(raw[i])) {
+        const std::size_t w = i;
+        while (i < n && is_word(raw[i])) ++i;
+        const bool axis = ls_internal::axis_name(raw.substr(w, i - w)).has_value();
+        skip_blanks();
+        if (!axis && i < n && raw[i] == ':') {
+            while (i < n && raw[i] != '\'') ++i;
+            const std::size_t b = ++i;
+            while (i < n && raw[i] != '\'') ++i;
+            if (i >= n || !add(slot_config, b, b, i, false)) return false;
+            ++i;
+        } else {
+            i = w;
+        }
+    }
+    while (true) {
+        skip_ws();
+        if (i < n && raw[i] == ',') {
+            ++i;
+            continue;
+        }
+        if (i >= n) break;
+        const std::size_t w = i;
+        while (i < n && is_word(raw[i])) ++i;
+        const auto ax = ls_internal::axis_name(raw.substr(w, i - w));
+        if (!ax) return false;
+        skip_blanks();
+        if (i == n || raw[i] != '=') return false;
+        const std::size_t field = ++i;
+        skip_blanks();
+        const std::size_t b = i;
+        bool stars = false;
+        if (i < n && raw[i] == '*') {
+            while (i < n && raw[i] == '*') ++i;
+            stars = true;
+        } else {
+            while (i < n && is_number_char(raw[i])) ++i;
+            if (i < n && (raw[i] == 'e' || raw[i] == 'E')) {
+                ++i;
+                if (i < n && (raw[i] == '+' || raw[i] == '-')) ++i;
+                while (i < n && is_digit(raw[i])) ++i;
+            }
+        }
+        if (i == b) return false;
+        const int slot = ax->kind == ls_internal::AxisKind::Extended ? slot_extended + ax->index - 1
+                         : ax->kind == ls_internal::AxisKind::Joint  ? ax->index - 1
+                                                                     : ax->index;
+        if (!add(slot, field, b, i, stars)) return false;
+        skip_blanks();
+        while (i < n && is_alpha(raw[i])) ++i;  // the unit
+    }
+    return true;
+}
+
+/// The value of a slot (0..11) of a group.
+double slot_value(const GroupValues& g, int slot) noexcept {
+    if (slot >= slot_extended) return g.extended_axes[static_cast<std::size_t>(slot - slot_extended)].value;
+    if (g.representation == Representation::Joint) return g.joints[static_cast<std::size_t>(slot)].value;
+    switch (slot) {
+        case 0: return g.xyzwpr.x;
+        case 1: return g.xyzwpr.y;
+        case 2: return g.xyzwpr.z;
+        case 3: return g.xyzwpr.w;
+        case 4: return g.xyzwpr.p;
+        default: return g.xyzwpr.r;
+    }
+}
+
+/// True when the value tokens of `t` are those of the taught group g: each value has its token (a
+/// number), and there is a CONFIG text when g has one.
+bool tokens_fit(const RawTokens& t, const GroupValues& g) noexcept {
+    const bool cart = g.representation == Representation::Cartesian;
+    const std::size_t values = cart ? 6 : g.joints.size();
+    if (values > 9 || g.extended_axes.size() > 3) return false;
+    std::size_t found = 0;
+    for (int s = 0; s < slot_uf; ++s) {
+        const std::int8_t k = t.of_slot[static_cast<std::size_t>(s)];
+        const bool want = s < slot_extended ? static_cast<std::size_t>(s) < values
+                                            : static_cast<std::size_t>(s - slot_extended) < g.extended_axes.size();
+        if ((k >= 0) != want) return false;
+        if (k < 0) continue;
+        ++found;
+        if (t.token[static_cast<std::size_t>(k)].stars) return false;  // (patch_group: taught groups only)
+    }
+    return found == values + g.extended_axes.size() && (t.of_slot[slot_config] >= 0) == g.has_config;
+}
+
+/// True when a and b have the same layout: group, representation, axes, their units and flags.
+bool same_layout(const GroupValues& a, const GroupValues& b) noexcept {
+    if (a.group != b.group || a.representation != b.representation || a.taught != b.taught ||
+        a.has_config != b.has_config || a.untaught_xyzwpr != b.untaught_xyzwpr || a.uframe.has_value() != b.uframe.has_value() ||
+        a.utool.has_value() != b.utool.has_value() || a.joints.size() != b.joints.size() ||
+        a.extended_axes.size() != b.extended_axes.size()) {
+        return false;
+    }
+    for (std::size_t k = 0; k < a.joints.size(); ++k) {
+        if (a.joints[k].unit != b.joints[k].unit || a.joints[k].untaught != b.joints[k].untaught) return false;
+    }
+    for (std::size_t k = 0; k < a.extended_axes.size(); ++k) {
+        if (a.extended_axes[k].unit != b.extended_axes[k].unit ||
+            a.extended_axes[k].untaught != b.extended_axes[k].untaught) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/// Writes a changed group read from a file by patching its raw text: every token whose value
+/// prints as read in the token's own format is kept byte for byte, a changed value is written in
+/// its token's format right-aligned in the token's field (the blanks after '=' belong to it; a
+/// longer number widens the field, keeping one blank after '=' where there was one), UF, UT and
+/// CONFIG only when they changed. False (nothing written) when the layout changed or the raw
+/// text is not as expected: the caller regenerates the group.
+bool patch_group(std::string& out, const PositionGroup& g) {
+    const GroupValues& o = g.original;
+    if (!same_layout(g, o) || !g.taught) return false;
+    if ((g.uframe && *g.uframe < 0) || (g.utool && *g.utool < 0)) return false;  // write_group refuses
+    RawTokens t;
+    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return false;
+    std::string config;
+    const bool config_changed = g.has_config && g.config_parsed && g.config != o.config;
+    if (config_changed) config = g.config.to_string();
+    const std::size_t start = out.size();
+    out.resize(start + g.raw.size() + t.count * 40 + config.size());
+    char* p = out.data() + start;
+    const char* raw = g.raw.data();
+    std::size_t prev = 0;
+    char buf[64];
+    for (std::size_t k = 0; k < t.count; ++k) {
+        const RawToken& tok = t.token[k];
+        std::string_view text;
+        if (tok.slot == slot_uf || tok.slot == slot_ut) {
+            const std::optional<int>& now = tok.slot == slot_uf ? g.uframe : g.utool;
+            const std::optional<int>& was = tok.slot == slot_uf ? o.uframe : o.utool;
+            if (now == was) continue;
+            text = {buf, static_cast<std::size_t>(std::to_chars(buf, buf + 16, *now).ptr - buf)};
+        } else if (tok.slot == slot_config) {
+            if (!config_changed) continue;
+            text = config;
+        } else {
+            if (tok.stars) continue;
+            const double now = slot_value(g, tok.slot);
+            const double was = slot_value(o, tok.slot);
+            const NumberFormat f = ls_internal::number_format({raw + tok.begin, tok.end - tok.begin});
+            if (ls_internal::prints_same_in(now, was, f)) continue;
+            text = format_in(now, f, buf);
+        }
+        std::memcpy(p, raw + prev, tok.field - prev);
+        p += tok.field - prev;
+        const std::size_t width = tok.end - tok.field;
+        const std::size_t least = text.size() + (tok.begin > tok.field ? 1 : 0);
+        const std::size_t pad = (width > least ? width : least) - text.size();
+        std::memset(p, ' ', pad);
+        p += pad;
+        if (!text.empty()) std::memcpy(p, text.data(), text.size());
+        p += text.size();
+        prev = tok.end;
+    }
+    std::memcpy(p, raw + prev, g.raw.size() - prev);
+    p += g.raw.size() - prev;
+    out.resize(static_cast<std::size_t>(p - out.data()));
+    return true;
+}
+
 /// True when some value of the group is flagged "********".
 bool any_value_flagged(const GroupValues& g) noexcept {
     for (bool u : g.untaught_xyzwpr) {
@@ -442,9 +760,12 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
     }
     for (const auto& g : p.groups) {
         // (prints_same is true for values equal to those read, so no `g == g.original` first)
-        const bool keep = !g.raw.empty() && ls_internal::prints_same(g, g.original);
-        if (keep) {
+        // a group read from a file: its raw text while the values are those read, else patched
+        // (patch_group); a group not read from a file, or whose layout changed, is regenerated
+        if (!g.raw.empty() && static_cast<const GroupValues&>(g) == g.original) {
             out += g.raw;
+        } else if (!g.raw.empty() && patch_group(out, g)) {
+            // patched
         } else {
             std::string_view geol = first_eol(g.raw);
             if (geol.empty()) geol = eol();
@@ -519,6 +840,79 @@ bool ls_internal::prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std
     return (untaught[0] || prints_same_value(a.x, b.x)) && (untaught[1] || prints_same_value(a.y, b.y)) &&
            (untaught[2] || prints_same_value(a.z, b.z)) && (untaught[3] || prints_same_value(a.w, b.w)) &&
            (untaught[4] || prints_same_value(a.p, b.p)) && (untaught[5] || prints_same_value(a.r, b.r));
+}
+
+ls_internal::NumberFormat ls_internal::number_format(std::string_view token) noexcept {
+    NumberFormat f;
+    const std::size_t epos = token.find_first_of("eE");
+    const std::string_view mantissa = token.substr(0, epos);
+    const std::size_t dot = mantissa.find('.');
+    f.point = dot != std::string_view::npos;
+    const std::size_t decimals = f.point ? mantissa.size() - dot - 1 : 0;
+    f.decimals = static_cast<std::uint8_t>(decimals < 17 ? decimals : 17);  // a double holds 17 digits
+    if (epos != std::string_view::npos) {
+        f.exponent = true;
+        f.exp_letter = token[epos];
+        std::string_view e = token.substr(epos + 1);
+        f.exp_plus = !e.empty() && (e.front() == '+' || e.front() == '-');  // "e-01": signed exponents
+        if (!e.empty() && (e.front() == '+' || e.front() == '-')) e.remove_prefix(1);
+        f.exp_digits = static_cast<std::uint8_t>(e.size() < 4 ? e.size() : 4);
+    }
+    return f;
+}
+
+bool ls_internal::prints_same_in(double a, double b, const NumberFormat& f) {
+    if (a == b) return true;
+    if (!f.exponent && f.decimals == 3) return prints_same_value(a, b);
+    check_value(a);
+    check_value(b);
+    char ba[64];
+    char bb[64];
+    if (!f.exponent) {
+        static constexpr double unit[] = {1e0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8,
+                                          1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15, 1e-16, 1e-17};
+        if (std::abs(a - b) > 1.1 * unit[f.decimals]) return false;  // most edited values
+        return plain_key(a, f.decimals, ba) == plain_key(b, f.decimals, bb);
+    }
+    return format_in(a, f, ba) == format_in(b, f, bb);
+}
+
+namespace {
+
+/// prints_same_in for the values new_value(slot) and those of g, for the value slots `t` (g's
+/// tokens) lists, in file order (a changed X is found at the first token).
+template <class NewValue>
+bool values_print_same(NewValue new_value, const PositionGroup& g, const RawTokens& t) {
+    for (std::size_t k = 0; k < t.count; ++k) {
+        const RawToken& tok = t.token[k];
+        if (tok.slot >= slot_uf || tok.stars) continue;
+        const double a = new_value(tok.slot);
+        const double b = slot_value(g, tok.slot);
+        if (a == b) continue;
+        const NumberFormat f = ls_internal::number_format({g.raw.data() + tok.begin, tok.end - tok.begin});
+        if (!ls_internal::prints_same_in(a, b, f)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool ls_internal::prints_same_as_written(const GroupValues& nv, const PositionGroup& g) {
+    if (g.raw.empty() || !same_layout(nv, g) || !g.taught) return prints_same(nv, g);
+    if (nv.uframe != g.uframe || nv.utool != g.utool || (nv.has_config && nv.config != g.config)) return false;
+    RawTokens t;
+    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return prints_same(nv, g);
+    return values_print_same([&](int slot) { return slot_value(nv, slot); }, g, t);
+}
+
+bool ls_internal::prints_same_xyzwpr_as_written(const Xyzwpr& v, const PositionGroup& g) {
+    if (g.raw.empty() || !g.taught || g.representation != Representation::Cartesian) {
+        return prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
+    }
+    RawTokens t;
+    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
+    const double w[6] = {v.x, v.y, v.z, v.w, v.p, v.r};
+    return values_print_same([&](int slot) { return slot < 6 ? w[static_cast<std::size_t>(slot) % 6] : slot_value(g, slot); }, g, t);
 }
 
 // ---- public ----------------------------------------------------------------------------------
