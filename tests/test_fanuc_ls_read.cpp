@@ -638,10 +638,6 @@ TEST(LsReadErrors, DamagedFilesAreRefusedWithTheirCause) {
         {"duplicate_point.ls",
          "duplicate_point.ls:92:1: P[5] is defined twice, at lines 68 and 92: a controller writes each point once "
          "(the file was merged or edited by hand); give one of them another number, and its motions too"},
-        {"exponent.ls",
-         "exponent.ls:59:6: exponent in '9.935850E+02': FANUC writes plain decimals (993.585); the values were "
-         "written by a spreadsheet or a script — copy the file again from the controller, or write the values as "
-         "plain decimals"},
         {"two_programs.ls",
          "two_programs.ls:116:1: a second /PROG inside /POS (the program's /PROG is at line 1) with no /END before "
          "it: the file holds two programs joined together — split it into one file per program, each ending with "
@@ -669,7 +665,7 @@ TEST(LsReadErrors, DamagedFilesAreRefusedWithTheirCause) {
     }
 }
 
-TEST(LsReadErrors, DecimalCommasAndExponentsInAnyForm) {
+TEST(LsReadErrors, DecimalCommasInAnyFormAndExponentsBeyondTheLimit) {
     struct Case {
         std::string value;  // written after "X = "
         std::string message;
@@ -679,10 +675,9 @@ TEST(LsReadErrors, DecimalCommasAndExponentsInAnyForm) {
         {"   -,063", "n.ls:10:9: decimal comma in '-,063': FANUC writes a point (-.063);"},
         {"-0,5", "n.ls:10:6: decimal comma in '-0,5': FANUC writes a point (-0.5);"},
         {"12.720,393", "n.ls:10:6: decimal comma in '12.720,393': FANUC writes a point (12720.393);"},
-        {"1.5e3", "n.ls:10:6: exponent in '1.5e3': FANUC writes plain decimals (1500.000);"},
-        {"-2E-1", "n.ls:10:6: exponent in '-2E-1': FANUC writes plain decimals (-.200);"},
-        // beyond what a controller holds: no plain form offered (found by the fuzzer: the writer refused it)
-        {"1641.3e57", "n.ls:10:6: exponent in '1641.3e57': FANUC writes plain decimals; the values were"},
+        // an exponent is read (offline tools write them, tests/test_fanuc_ls_tokens.cpp), but not
+        // beyond what a controller holds (found by the fuzzer: the writer refused it)
+        {"1641.3e57", "n.ls:10:6: expected a value of X of GP1 of P[1] within ±1e+06 mm, found '1641.3e57'"},
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(c.value);
