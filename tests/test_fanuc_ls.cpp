@@ -717,8 +717,9 @@ TEST(LsNumbers, EveryValuePrintsAsStdToCharsRoundsIt) {
 
 TEST(LsNumbers, AGroupIsRegeneratedExactlyWhenAValuePrintsDifferently) {
     // Property: a group whose values still print as read keeps its bytes; one whose value prints
-    // differently is regenerated. The file's layout is not the controller's (X's field one blank
-    // wider), so a regenerated group shows.
+    // differently is patched (issue 12: the new number in the token's field, the rest kept). The
+    // file's layout is not the controller's (X's field three blanks wider), so a regenerated group
+    // would show.
     const std::string head =
         "/PROG  T\n/ATTR\n/MN\n   1:J P[1] 100% FINE    ;\n/POS\nP[1]{\n   GP1:\n"
         "\tUF : 1, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n\tX =    ";
@@ -747,9 +748,12 @@ TEST(LsNumbers, AGroupIsRegeneratedExactlyWhenAValuePrintsDifferently) {
             ++kept;
         } else {
             ++regenerated;
+            // (issue 12) a changed group read from a file is patched: the new number right-aligned
+            // in the token's field ("    " + read_text here), keeping a blank after '='
             const std::string written = reference_ls_number(x);
-            const std::string field = std::string(written.size() < 9 ? 9 - written.size() : 0, ' ') + written;
-            EXPECT_NE(out.find("\tX = " + field + "  mm,"), std::string::npos) << out;
+            const std::size_t width = std::max(read_text.size() + 4, written.size() + 1);
+            const std::string field = std::string(width - written.size(), ' ') + written;
+            EXPECT_NE(out.find("\tX =" + field + "  mm,"), std::string::npos) << out;
         }
     }
     EXPECT_GT(kept, 1000u);

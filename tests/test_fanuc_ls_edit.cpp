@@ -263,16 +263,26 @@ TEST(LsEdit, RegeneratedLinesMatchTheControllerLayoutExactly) {
                         "\tW =   180.000 deg,\tP =     0.000 deg,\tR =    90.000 deg\n};\n"),
               std::string::npos)
         << text;
-    // a hand-typed point is rewritten in the controller's layout, its CONFIG text kept
+    // a hand-typed point read from a file is patched (issue 12): only Z changes, in its token's
+    // 4 decimals and field; its spacing, line ends and CONFIG text are kept
     Program hand = read_ls(fixture("handmade_mixed_eol.ls"));
     sel.numbers = {{1, 1}};
     shift(hand, Pose::from_translation({0.0, 0.0, 0.0829}), sel);
     const std::string htext = to_ls_text(hand);
-    EXPECT_NE(htext.find("   GP1:\r\n\tUF : 1, UT : 1,\t\tCONFIG : 'NUT, 0, 0, 0',\r\n"
-                         "\tX =   200.000  mm,\tY =   235.485  mm,\tZ =  1500.000  mm,\r\n"
-                         "\tW =     0.000 deg,\tP =     -.098 deg,\tR =   -90.045 deg\r\n};"),
+    EXPECT_NE(htext.find("   GP1:\r\n  UF : 1, UT : 1,  CONFIG: 'NUT, 0, 0, 0',\n"
+                         "  X = 200  mm,  Y =   235.485  mm,  Z = 1500.0000 mm,\r\n"
+                         "  W = 0 deg, P =     -.098 deg,R = -90.045 deg\n};"),
               std::string::npos)
         << htext;
+    // the controller's layout is what a group not read from a file gets
+    Program fresh = read_ls(fixture("handmade_mixed_eol.ls"));
+    fresh.positions[0].groups[0].raw.clear();
+    shift(fresh, Pose::from_translation({0.0, 0.0, 0.0829}), sel);
+    EXPECT_NE(to_ls_text(fresh).find("   GP1:\n\tUF : 1, UT : 1,\t\tCONFIG : 'NUT, 0, 0, 0',\n"
+                                     "\tX =   200.000  mm,\tY =   235.485  mm,\tZ =  1500.000  mm,\n"
+                                     "\tW =     0.000 deg,\tP =     -.098 deg,\tR =   -90.045 deg\n};"),
+              std::string::npos)
+        << to_ls_text(fresh);
     // everything outside P[1] is as it was
     EXPECT_EQ(
         htext.substr(htext.find("P[2:")),
@@ -286,7 +296,8 @@ TEST(LsEdit, AnglesStayOnTheSideOfPlusMinus180TheyWereOn) {
     shift(prog, Pose::from_translation({0.0, 0.0, 5.0}), sel);
     EXPECT_DOUBLE_EQ(prog.find_position(4)->groups[0].xyzwpr.w, -180.0);
     const std::string text = to_ls_text(prog);
-    EXPECT_NE(text.find("\tW =  -180.000 deg,\tP =     0.000 deg,\tR =   -45.794 deg\n"), std::string::npos) << text;
+    // (issue 12: P's "-.000" still rounds to zero, so it keeps its text)
+    EXPECT_NE(text.find("\tW =  -180.000 deg,\tP =     -.000 deg,\tR =   -45.794 deg\n"), std::string::npos) << text;
 }
 
 TEST(LsEdit, SelectionByGroupFrameToolAndNumbers) {

@@ -257,7 +257,8 @@ TEST(LsTokens, ChangedValuesAreWrittenInTheirTokensFieldAndZeroStyle) {
     EXPECT_EQ(lines[7], "\tJ1=      .000 deg,\tJ2=     -.000 deg,\tJ3= -1234.50 deg,");
     EXPECT_EQ(lines[8], "\tJ4=1.000000e-05 deg,\tJ5=   0.000000 deg,\tJ6= 10000.250 deg");
 
-    // exact zero, and non-zero values that round to zero, when they are changes
+    // exact zero, and non-zero values that round to zero, when they are changes: written as zero
+    // (a computed value that rounds to zero is rounding noise; docs/fanuc-ls.md, section 3)
     Program z = parse_ls(text, "z");
     const JointEdit zeros = [&](const JointPoint& in) {
         JointPoint out = in;
@@ -273,8 +274,8 @@ TEST(LsTokens, ChangedValuesAreWrittenInTheirTokensFieldAndZeroStyle) {
     };
     edit_points(z2, everything(), {}, back);
     const auto zl = split_lines(to_ls_text(z2));
-    EXPECT_EQ(zl[7], "\tJ1=     0.000 deg,\tJ2=     -.000 deg,\tJ3=  0.00 deg,");
-    EXPECT_EQ(zl[8], "\tJ4=0.000000e+00 deg,\tJ5=   0.000000 deg,\tJ6=    -.000 deg");
+    EXPECT_EQ(zl[7], "\tJ1=     0.000 deg,\tJ2=     0.000 deg,\tJ3=  0.00 deg,");
+    EXPECT_EQ(zl[8], "\tJ4=0.000000e+00 deg,\tJ5=   0.000000 deg,\tJ6=    0.000 deg");
 }
 
 TEST(LsTokens, UFUTAndConfigAreRewrittenOnlyWhenTheyChange) {

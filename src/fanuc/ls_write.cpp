@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -195,30 +196,31 @@ bool prints_same_axes(const std::vector<AxisValue>& a, const std::vector<AxisVal
 
 using ls_internal::NumberFormat;
 
-/// The text of a value in the format of its token, as controllers write a changed value: plain
-/// with the token's decimals, the leading zero of 0 < |v| < 1 dropped (".215", "-.063"), exact 0
-/// as "0.000" and a non-zero value that rounds to zero with its sign (".000", "-.000"); or in
-/// exponent notation with the token's mantissa digits, exponent letter, '+' and exponent digits.
+/// The text of a value in the format of its token: plain with the token's decimals, the leading
+/// zero of |v| < 1 dropped (".215", "-.063") as controllers write it, and every value that rounds
+/// to zero written as zero ("0.000", "0.000000", "0.00"); or in exponent notation with the
+/// token's mantissa digits, exponent letter, '+' and exponent digits. (Controllers write a tiny
+/// non-zero value ".000" or "-.000"; a computed value that rounds to zero is rounding noise whose
+/// sign means nothing — a joint at 0.000 shifted and shifted back is 1e-14 — so it is written as
+/// the zero it stands for, as the regenerating writer does: docs/fanuc-ls.md, section 3.)
 /// `buf` has 64 bytes; returns the text in it. Throws as check_value.
 std::string_view format_in(double v, const NumberFormat& f, char* buf) {
     check_value(v);
     char* const end = buf + 64;
     if (!f.exponent && f.decimals == 3 && f.point) {
-        const std::int64_t key = print_key(v);
-        if (key == 0 && v != 0.0) {
-            const std::string_view z = std::signbit(v) ? "-.000" : ".000";
-            std::memcpy(buf, z.data(), z.size());
-            return {buf, z.size()};
-        }
-        const char* s = put_number_before(end, key);
+        const char* s = put_number_before(end, print_key(v));
         return {s, static_cast<std::size_t>(end - s)};
     }
     if (!f.exponent) {
         const auto r = std::to_chars(buf + 1, end, v == 0.0 ? 0.0 : v, std::chars_format::fixed, f.decimals);
         char* s = buf + 1;
         char* e = r.ptr;
-        // drop the leading zero before the point (".5", "-.000"), as controllers write it
-        if (v != 0.0) {
+        const bool zero = std::string_view(s, static_cast<std::size_t>(e - s)).find_first_of("123456789") ==
+                          std::string_view::npos;
+        if (zero) {
+            if (*s == '-') ++s;  // "0.000000": every value that rounds to zero
+        } else {
+            // drop the leading zero before the point (".5", "-.063"), as controllers write it
             const bool neg = *s == '-';
             char* digit = neg ? s + 1 : s;
             if (digit[0] == '0' && digit + 1 < e && digit[1] == '.') {
@@ -285,117 +287,131 @@ struct RawToken {
     std::uint32_t end = 0;
     std::int8_t slot = -1;
     bool stars = false;
-};
-
-/// The tokens of a group's raw text in file order, and the index of each slot's (-1: none).
-struct RawTokens {
-    std::array<RawToken, slot_count> token{};
-    std::array<std::int8_t, slot_count> of_slot{};
-    std::size_t count = 0;
+    bool exponent = false;  ///< the number has an exponent
 };
 
 constexpr bool is_number_char(char c) noexcept { return ls_internal::is_digit(c) || c == '.' || c == '-' || c == '+'; }
 
-/// Scans a group's raw text as the reader accepted it. False when the text is not as expected (the
-/// caller then writes the group regenerated).
-bool scan_raw(std::string_view raw, RawTokens& out) {
-    using ls_internal::is_alpha;
+/// Offset of the first '=' in d[from, n), or n: eight bytes per step (the values of a group are
+/// ~25 bytes apart), then byte by byte.
+inline std::size_t find_equals(const char* d, std::size_t from, std::size_t n) noexcept {
+    std::size_t k = from;
+    if constexpr (std::endian::native == std::endian::little) {
+        constexpr std::uint64_t ones = 0x0101010101010101ULL;
+        constexpr std::uint64_t highs = 0x8080808080808080ULL;
+        while (k + 8 <= n) {
+            std::uint64_t w = 0;
+            std::memcpy(&w, d + k, 8);
+            const std::uint64_t x = w ^ (ones * static_cast<std::uint8_t>('='));
+            // the lowest flagged byte is the first '=' (a borrow only flags bytes above a zero)
+            const std::uint64_t t = (x - ones) & ~x & highs;
+            if (t != 0) return k + static_cast<std::size_t>(std::countr_zero(t)) / 8;
+            k += 8;
+        }
+    }
+    while (k < n && d[k] != '=') ++k;
+    return k;
+}
+
+/// Scans a group's raw text as the reader accepted it, calling visit(token) for each token in file
+/// order (UF, UT, CONFIG, then the values); visit returns false to stop (the scan then returns
+/// true). False when the text is not as expected (the caller then writes the group regenerated).
+/// The values are found by their '=' (the text between is names, units and separators):
+/// this runs for every changed group.
+template <class Visit>
+bool scan_raw(std::string_view raw, Visit visit) {
     using ls_internal::is_blank;
     using ls_internal::is_digit;
     using ls_internal::is_word;
     using ls_internal::is_ws;
     using ls_internal::upper;
-    out.of_slot.fill(-1);
-    out.count = 0;
     const std::size_t n = raw.size();
+    const char* d = raw.data();
     std::size_t i = 0;
-    auto skip_ws = [&] {
-        while (i < n && is_ws(raw[i])) ++i;
-    };
-    auto skip_blanks = [&] {
-        while (i < n && is_blank(raw[i])) ++i;
-    };
-    auto add = [&](int slot, std::size_t field, std::size_t begin, std::size_t end, bool stars) {
-        if (out.count == out.token.size() || out.of_slot[static_cast<std::size_t>(slot)] >= 0) return false;
-        out.of_slot[static_cast<std::size_t>(slot)] = static_cast<std::int8_t>(out.count);
-        out.token[out.count++] = {static_cast<std::uint32_t>(field), static_cast<std::uint32_t>(begin),
-                                  static_cast<std::uint32_t>(end), static_cast<std::int8_t>(slot), stars};
-        return true;
-    };
-    while (i < n && raw[i] != ':') ++i;  // "   GPk:"
+    while (i < n && d[i] != ':') ++i;  // "   GPk:"
     if (i == n) return false;
     ++i;
     for (int slot : {slot_uf, slot_ut}) {
-        skip_ws();
-        if (i + 2 > n || upper(raw[i]) != 'U' || upper(raw[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
+        while (i < n && is_ws(d[i])) ++i;
+        if (i + 2 > n || upper(d[i]) != 'U' || upper(d[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
         i += 2;
-        skip_blanks();
-        if (i == n || raw[i] != ':') return false;
+        while (i < n && is_blank(d[i])) ++i;
+        if (i == n || d[i] != ':') return false;
         ++i;
-        skip_blanks();
+        while (i < n && is_blank(d[i])) ++i;
         const std::size_t b = i;
-        if (i < n && upper(raw[i]) == 'F') {
+        if (i < n && upper(d[i]) == 'F') {
             ++i;
         } else {
-            while (i < n && is_digit(raw[i])) ++i;
-        }
-        if (i == b || !add(slot, b, b, i, false)) return false;
-        skip_blanks();
-        if (i < n && raw[i] == ',') ++i;
-    }
-    skip_ws();
-    if (i < n && is_alpha(raw[i])) {
-        const std::size_t w = i;
-        while (i < n && is_word(raw[i])) ++i;
-        const bool axis = ls_internal::axis_name(raw.substr(w, i - w)).has_value();
-        skip_blanks();
-        if (!axis && i < n && raw[i] == ':') {
-            while (i < n && raw[i] != '\'') ++i;
-            const std::size_t b = ++i;
-            while (i < n && raw[i] != '\'') ++i;
-            if (i >= n || !add(slot_config, b, b, i, false)) return false;
-            ++i;
-        } else {
-            i = w;
-        }
-    }
-    while (true) {
-        skip_ws();
-        if (i < n && raw[i] == ',') {
-            ++i;
-            continue;
-        }
-        if (i >= n) break;
-        const std::size_t w = i;
-        while (i < n && is_word(raw[i])) ++i;
-        const auto ax = ls_internal::axis_name(raw.substr(w, i - w));
-        if (!ax) return false;
-        skip_blanks();
-        if (i == n || raw[i] != '=') return false;
-        const std::size_t field = ++i;
-        skip_blanks();
-        const std::size_t b = i;
-        bool stars = false;
-        if (i < n && raw[i] == '*') {
-            while (i < n && raw[i] == '*') ++i;
-            stars = true;
-        } else {
-            while (i < n && is_number_char(raw[i])) ++i;
-            if (i < n && (raw[i] == 'e' || raw[i] == 'E')) {
-                ++i;
-                if (i < n && (raw[i] == '+' || raw[i] == '-')) ++i;
-                while (i < n && is_digit(raw[i])) ++i;
-            }
+            while (i < n && is_digit(d[i])) ++i;
         }
         if (i == b) return false;
+        if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot), false})) {
+            return true;
+        }
+        while (i < n && is_blank(d[i])) ++i;
+        if (i < n && d[i] == ',') ++i;
+    }
+    // the CONFIG text: between quotes before the first '=' (a group has no other quotes); loops,
+    // not memchr: the distances are a few bytes
+    std::size_t q = i;
+    while (q < n && d[q] != '\'' && d[q] != '=') ++q;
+    if (q < n && d[q] == '\'') {
+        const std::size_t b = q + 1;
+        i = b;
+        while (i < n && d[i] != '\'') ++i;
+        if (i == n) return false;
+        if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot_config), false})) {
+            return true;
+        }
+        ++i;
+    }
+    while (i < n) {
+        const std::size_t at = find_equals(d, i, n);
+        if (at == n) break;
+        std::size_t e = at;
+        while (e > i && is_blank(d[e - 1])) --e;
+        std::size_t w = e;
+        while (w > i && is_word(d[w - 1])) --w;
+        const auto ax = ls_internal::axis_name({d + w, e - w});
+        if (!ax) return false;
+        std::size_t j = at + 1;
+        while (j < n && is_blank(d[j])) ++j;
+        const std::size_t b = j;
+        bool stars = false;
+        bool exponent = false;
+        if (j < n && d[j] == '*') {
+            while (j < n && d[j] == '*') ++j;
+            stars = true;
+        } else {
+            while (j < n && is_number_char(d[j])) ++j;
+            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
+                exponent = true;
+                ++j;
+                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
+                while (j < n && is_digit(d[j])) ++j;
+            }
+        }
+        if (j == b) return false;
         const int slot = ax->kind == ls_internal::AxisKind::Extended ? slot_extended + ax->index - 1
                          : ax->kind == ls_internal::AxisKind::Joint  ? ax->index - 1
                                                                      : ax->index;
-        if (!add(slot, field, b, i, stars)) return false;
-        skip_blanks();
-        while (i < n && is_alpha(raw[i])) ++i;  // the unit
+        if (!visit(RawToken{static_cast<std::uint32_t>(at + 1), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(j), static_cast<std::int8_t>(slot), stars, exponent})) {
+            return true;
+        }
+        i = j;
     }
     return true;
+}
+
+/// The format of a value token of `raw`: the usual 3 decimals without a call.
+inline NumberFormat token_format(const char* raw, const RawToken& tok) noexcept {
+    const std::size_t len = tok.end - tok.begin;
+    if (!tok.exponent && len >= 4 && raw[tok.end - 4] == '.') return NumberFormat{};
+    return ls_internal::number_format({raw + tok.begin, len});
 }
 
 /// The value of a slot (0..11) of a group.
@@ -410,25 +426,6 @@ double slot_value(const GroupValues& g, int slot) noexcept {
         case 4: return g.xyzwpr.p;
         default: return g.xyzwpr.r;
     }
-}
-
-/// True when the value tokens of `t` are those of the taught group g: each value has its token (a
-/// number), and there is a CONFIG text when g has one.
-bool tokens_fit(const RawTokens& t, const GroupValues& g) noexcept {
-    const bool cart = g.representation == Representation::Cartesian;
-    const std::size_t values = cart ? 6 : g.joints.size();
-    if (values > 9 || g.extended_axes.size() > 3) return false;
-    std::size_t found = 0;
-    for (int s = 0; s < slot_uf; ++s) {
-        const std::int8_t k = t.of_slot[static_cast<std::size_t>(s)];
-        const bool want = s < slot_extended ? static_cast<std::size_t>(s) < values
-                                            : static_cast<std::size_t>(s - slot_extended) < g.extended_axes.size();
-        if ((k >= 0) != want) return false;
-        if (k < 0) continue;
-        ++found;
-        if (t.token[static_cast<std::size_t>(k)].stars) return false;  // (patch_group: taught groups only)
-    }
-    return found == values + g.extended_axes.size() && (t.of_slot[slot_config] >= 0) == g.has_config;
 }
 
 /// True when a and b have the same layout: group, representation, axes, their units and flags.
@@ -461,34 +458,46 @@ bool patch_group(std::string& out, const PositionGroup& g) {
     const GroupValues& o = g.original;
     if (!same_layout(g, o) || !g.taught) return false;
     if ((g.uframe && *g.uframe < 0) || (g.utool && *g.utool < 0)) return false;  // write_group refuses
-    RawTokens t;
-    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return false;
     std::string config;
     const bool config_changed = g.has_config && g.config_parsed && g.config != o.config;
     if (config_changed) config = g.config.to_string();
-    const std::size_t start = out.size();
-    out.resize(start + g.raw.size() + t.count * 40 + config.size());
-    char* p = out.data() + start;
+    // the patched text goes to a buffer on the stack (a resize of `out` would clear the room
+    // first); a token grows by at most 32 bytes (a number is at most 26 characters, see format_in)
+    const std::size_t most = g.raw.size() + slot_count * 32 + config.size();
+    char local[1024];
+    std::string heap;
+    char* const start = most <= sizeof local ? local : (heap.resize(most), heap.data());
+    char* p = start;
     const char* raw = g.raw.data();
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
     std::size_t prev = 0;
+    std::size_t seen = 0;
+    bool bad = false;
     char buf[64];
-    for (std::size_t k = 0; k < t.count; ++k) {
-        const RawToken& tok = t.token[k];
+    const bool scanned = scan_raw(g.raw, [&](const RawToken& tok) {
         std::string_view text;
-        if (tok.slot == slot_uf || tok.slot == slot_ut) {
-            const std::optional<int>& now = tok.slot == slot_uf ? g.uframe : g.utool;
-            const std::optional<int>& was = tok.slot == slot_uf ? o.uframe : o.utool;
-            if (now == was) continue;
+        const int s = tok.slot;
+        ++seen;
+        if (s == slot_uf || s == slot_ut) {
+            const std::optional<int>& now = s == slot_uf ? g.uframe : g.utool;
+            const std::optional<int>& was = s == slot_uf ? o.uframe : o.utool;
+            if (now == was) return true;
             text = {buf, static_cast<std::size_t>(std::to_chars(buf, buf + 16, *now).ptr - buf)};
-        } else if (tok.slot == slot_config) {
-            if (!config_changed) continue;
+        } else if (s == slot_config) {
+            if (!g.has_config) return !(bad = true);
+            if (!config_changed) return true;
             text = config;
         } else {
-            if (tok.stars) continue;
-            const double now = slot_value(g, tok.slot);
-            const double was = slot_value(o, tok.slot);
-            const NumberFormat f = ls_internal::number_format({raw + tok.begin, tok.end - tok.begin});
-            if (ls_internal::prints_same_in(now, was, f)) continue;
+            if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                                : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+                return !(bad = true);
+            }
+            const double now = slot_value(g, s);
+            const double was = slot_value(o, s);
+            if (now == was) return true;
+            const NumberFormat f = token_format(raw, tok);
+            if (ls_internal::prints_same_in(now, was, f)) return true;
             text = format_in(now, f, buf);
         }
         std::memcpy(p, raw + prev, tok.field - prev);
@@ -501,10 +510,13 @@ bool patch_group(std::string& out, const PositionGroup& g) {
         if (!text.empty()) std::memcpy(p, text.data(), text.size());
         p += text.size();
         prev = tok.end;
-    }
+        return true;
+    });
+    // every token seen once: UF, UT, the CONFIG text when the group has one, every value
+    if (!scanned || bad || seen != 2 + (g.has_config ? 1 : 0) + values + ext) return false;
     std::memcpy(p, raw + prev, g.raw.size() - prev);
     p += g.raw.size() - prev;
-    out.resize(static_cast<std::size_t>(p - out.data()));
+    out.append(start, static_cast<std::size_t>(p - start));
     return true;
 }
 
@@ -844,19 +856,22 @@ bool ls_internal::prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std
 
 ls_internal::NumberFormat ls_internal::number_format(std::string_view token) noexcept {
     NumberFormat f;
-    const std::size_t epos = token.find_first_of("eE");
-    const std::string_view mantissa = token.substr(0, epos);
-    const std::size_t dot = mantissa.find('.');
-    f.point = dot != std::string_view::npos;
-    const std::size_t decimals = f.point ? mantissa.size() - dot - 1 : 0;
+    std::size_t k = 0;
+    const std::size_t n = token.size();
+    while (k < n && token[k] != '.' && token[k] != 'e' && token[k] != 'E') ++k;
+    std::size_t decimals = 0;
+    f.point = k < n && token[k] == '.';
+    if (f.point) {
+        ++k;
+        while (k < n && token[k] != 'e' && token[k] != 'E') ++k, ++decimals;
+    }
     f.decimals = static_cast<std::uint8_t>(decimals < 17 ? decimals : 17);  // a double holds 17 digits
-    if (epos != std::string_view::npos) {
+    if (k < n) {
         f.exponent = true;
-        f.exp_letter = token[epos];
-        std::string_view e = token.substr(epos + 1);
-        f.exp_plus = !e.empty() && (e.front() == '+' || e.front() == '-');  // "e-01": signed exponents
-        if (!e.empty() && (e.front() == '+' || e.front() == '-')) e.remove_prefix(1);
-        f.exp_digits = static_cast<std::uint8_t>(e.size() < 4 ? e.size() : 4);
+        f.exp_letter = token[k++];
+        f.exp_plus = k < n && (token[k] == '+' || token[k] == '-');  // "e-01": signed exponents
+        if (f.exp_plus) ++k;
+        f.exp_digits = static_cast<std::uint8_t>(n - k < 4 ? n - k : 4);
     }
     return f;
 }
@@ -879,19 +894,38 @@ bool ls_internal::prints_same_in(double a, double b, const NumberFormat& f) {
 
 namespace {
 
-/// prints_same_in for the values new_value(slot) and those of g, for the value slots `t` (g's
-/// tokens) lists, in file order (a changed X is found at the first token).
+/// prints_same_in for the values new_value(slot) and those of the taught group g read from a
+/// file, each in the format of its token in g.raw; the scan stops at the first value that changed
+/// (a shift: at X). nullopt when g.raw does not hold g's values as expected.
 template <class NewValue>
-bool values_print_same(NewValue new_value, const PositionGroup& g, const RawTokens& t) {
-    for (std::size_t k = 0; k < t.count; ++k) {
-        const RawToken& tok = t.token[k];
-        if (tok.slot >= slot_uf || tok.stars) continue;
-        const double a = new_value(tok.slot);
-        const double b = slot_value(g, tok.slot);
-        if (a == b) continue;
-        const NumberFormat f = ls_internal::number_format({g.raw.data() + tok.begin, tok.end - tok.begin});
-        if (!ls_internal::prints_same_in(a, b, f)) return false;
-    }
+std::optional<bool> values_print_same(NewValue new_value, const PositionGroup& g) {
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
+    std::size_t seen = 0;
+    bool same = true;
+    bool bad = false;
+    const bool scanned = scan_raw(g.raw, [&](const RawToken& tok) {
+        if (tok.slot >= slot_uf) return true;
+        const int s = tok.slot;
+        if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                            : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+            bad = true;
+            return false;
+        }
+        ++seen;
+        const double a = new_value(s);
+        const double b = slot_value(g, s);
+        if (a == b) return true;
+        const NumberFormat f = token_format(g.raw.data(), tok);
+        if (!ls_internal::prints_same_in(a, b, f)) {
+            same = false;
+            return false;
+        }
+        return true;
+    });
+    if (!scanned || bad) return std::nullopt;
+    if (!same) return false;
+    if (seen != values + ext) return std::nullopt;
     return true;
 }
 
@@ -900,19 +934,18 @@ bool values_print_same(NewValue new_value, const PositionGroup& g, const RawToke
 bool ls_internal::prints_same_as_written(const GroupValues& nv, const PositionGroup& g) {
     if (g.raw.empty() || !same_layout(nv, g) || !g.taught) return prints_same(nv, g);
     if (nv.uframe != g.uframe || nv.utool != g.utool || (nv.has_config && nv.config != g.config)) return false;
-    RawTokens t;
-    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return prints_same(nv, g);
-    return values_print_same([&](int slot) { return slot_value(nv, slot); }, g, t);
+    const auto same = values_print_same([&](int slot) { return slot_value(nv, slot); }, g);
+    return same ? *same : prints_same(nv, g);
 }
 
 bool ls_internal::prints_same_xyzwpr_as_written(const Xyzwpr& v, const PositionGroup& g) {
     if (g.raw.empty() || !g.taught || g.representation != Representation::Cartesian) {
         return prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
     }
-    RawTokens t;
-    if (!scan_raw(g.raw, t) || !tokens_fit(t, g)) return prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
     const double w[6] = {v.x, v.y, v.z, v.w, v.p, v.r};
-    return values_print_same([&](int slot) { return slot < 6 ? w[static_cast<std::size_t>(slot) % 6] : slot_value(g, slot); }, g, t);
+    const auto same = values_print_same(
+        [&](int slot) { return slot < 6 ? w[static_cast<std::size_t>(slot) % 6] : slot_value(g, slot); }, g);
+    return same ? *same : prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
 }
 
 // ---- public ----------------------------------------------------------------------------------
