@@ -43,8 +43,7 @@ std::vector<Value> values_of(const std::string& line) {
     std::vector<Value> out;
     for (auto it = std::sregex_iterator(line.begin(), line.end(), re); it != std::sregex_iterator(); ++it) {
         const auto& m = *it;
-        out.push_back({m[1].str(), m[2].str() + m[3].str(), m[3].str(),
-                       static_cast<std::size_t>(m.position(2))});
+        out.push_back({m[1].str(), m[2].str() + m[3].str(), m[3].str(), static_cast<std::size_t>(m.position(2))});
     }
     return out;
 }
@@ -337,7 +336,10 @@ TEST(LsTokens, PropertyUntouchedValuesKeepTheirBytes) {
         for (int k = 0; k < 6; ++k) {
             const int ks = pick(rng) < 8 ? s : style(rng);  // mostly one style per group
             group += std::string("\t") + names[k] + " =" + std::string(static_cast<std::size_t>(blanks(rng)), ' ') +
-                     token(v[k], ks) + (k < 3 ? "  mm" : " deg") + (k == 5 ? "\n" : k == 2 ? ",\n" : ",");
+                     token(v[k], ks) + (k < 3 ? "  mm" : " deg") +
+                     (k == 5   ? "\n"
+                      : k == 2 ? ",\n"
+                               : ",");
         }
         const std::string text = "/PROG  T\n/MN\n   1:L P[1] 100mm/sec FINE    ;\n/POS\nP[1]{\n" + group + "};\n/END\n";
         Program prog = parse_ls(text, "t");

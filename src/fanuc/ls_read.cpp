@@ -727,6 +727,7 @@ private:
                 c_.fail("'GP<n>:' starting a motion group, or '};' closing P[" + std::to_string(p.number) + "]");
             }
             PositionGroup& g = p.groups.emplace_back();  // in place: a PositionGroup is ~450 bytes
+            group_start_ = group_start;
             parse_group(p, g);
             c_.skip_ws();
             const std::size_t group_end = std::max(c_.line_start(), last_token_end_);
@@ -982,6 +983,16 @@ private:
             }
             c_.skip_blanks();
             if (!c_.accept('=')) c_.fail(detail::message("'=' after ", w));
+            {
+                // where the value's field starts in the group's raw text, for the writer
+                const std::size_t at = c_.pos() - group_start_;
+                const int slot = ax->kind == AxisKind::Extended ? 8 + ax->index
+                                 : ax->kind == AxisKind::Joint  ? ax->index - 1
+                                                                : ax->index;
+                if (slot >= 0 && slot < 12) {
+                    g.value_fields[static_cast<std::size_t>(slot)] = at < 256 ? static_cast<std::uint8_t>(at) : 0;
+                }
+            }
             c_.skip_blanks();
             // value: a number or ******** (any value of any group may be untaught)
             const std::size_t val_line = c_.line();
@@ -1020,8 +1031,8 @@ private:
                                             " has no value: a controller writes a number (550.000, -.063) "
                                             "or ******** for an untaught value"));
                     }
-                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w), quote_excerpt(value_text),
-                               "values are written like 550.000, -.063 or ********");
+                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w),
+                               quote_excerpt(value_text), "values are written like 550.000, -.063 or ********");
                 }
             }
             c_.skip_blanks();
@@ -1131,7 +1142,8 @@ private:
 
     Program& prog_;
     PosCursor c_;
-    std::size_t pos_line_ = 0;  ///< the line of "/POS"
+    std::size_t group_start_ = 0;  ///< offset of the raw text of the group being parsed
+    std::size_t pos_line_ = 0;     ///< the line of "/POS"
     bool unterminated_ = false;
     bool header_done_ = false;
     std::size_t complete_ = 0;                   ///< the positions read to their "};"

@@ -1,12 +1,12 @@
 // .LS text scanning (src/fanuc/ls_internal.hpp): the cold parts — locating and describing what
 // was found where the reader expected something else — and the whole-text line searches.
 
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <string>
-#include <charconv>
-#include <cmath>
 #include <string_view>
 #include <system_error>
 

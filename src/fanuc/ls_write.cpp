@@ -191,7 +191,6 @@ bool prints_same_axes(const std::vector<AxisValue>& a, const std::vector<AxisVal
     return true;
 }
 
-
 // ---- numbers in the format of their token (groups read from a file) ----------------------------
 
 using ls_internal::NumberFormat;
@@ -215,8 +214,8 @@ std::string_view format_in(double v, const NumberFormat& f, char* buf) {
         const auto r = std::to_chars(buf + 1, end, v == 0.0 ? 0.0 : v, std::chars_format::fixed, f.decimals);
         char* s = buf + 1;
         char* e = r.ptr;
-        const bool zero = std::string_view(s, static_cast<std::size_t>(e - s)).find_first_of("123456789") ==
-                          std::string_view::npos;
+        const bool zero =
+            std::string_view(s, static_cast<std::size_t>(e - s)).find_first_of("123456789") == std::string_view::npos;
         if (zero) {
             if (*s == '-') ++s;  // "0.000000": every value that rounds to zero
         } else {
@@ -290,7 +289,18 @@ struct RawToken {
     bool exponent = false;  ///< the number has an exponent
 };
 
-constexpr bool is_number_char(char c) noexcept { return ls_internal::is_digit(c) || c == '.' || c == '-' || c == '+'; }
+/// The characters of a number before an exponent: digits, '.', '-', '+' (a table: one load a byte).
+constexpr std::array<bool, 256> number_chars = [] {
+    std::array<bool, 256> t{};
+    for (char c : std::string_view("0123456789.-+")) t[static_cast<unsigned char>(c)] = true;
+    return t;
+}();
+
+/// True when scan_raw may start at the first '=' of g's raw text: nothing before the values holds
+/// one (a CONFIG text kept as found might).
+inline bool values_from_first_equals(const PositionGroup& g) noexcept {
+    return !g.has_config || g.config_text.find('=') == std::string::npos;
+}
 
 /// Offset of the first '=' in d[from, n), or n: eight bytes per step (the values of a group are
 /// ~25 bytes apart), then byte by byte.
@@ -318,8 +328,10 @@ inline std::size_t find_equals(const char* d, std::size_t from, std::size_t n) n
 /// true). False when the text is not as expected (the caller then writes the group regenerated).
 /// The values are found by their '=' (the text between is names, units and separators):
 /// this runs for every changed group.
+/// `frames`: visit UF, UT and the CONFIG text too; else the scan starts at the first '=' (the
+/// caller checks that the CONFIG text holds none, see values_from).
 template <class Visit>
-bool scan_raw(std::string_view raw, Visit visit) {
+bool scan_raw(std::string_view raw, Visit visit, bool frames) {
     using ls_internal::is_blank;
     using ls_internal::is_digit;
     using ls_internal::is_word;
@@ -328,45 +340,47 @@ bool scan_raw(std::string_view raw, Visit visit) {
     const std::size_t n = raw.size();
     const char* d = raw.data();
     std::size_t i = 0;
-    while (i < n && d[i] != ':') ++i;  // "   GPk:"
-    if (i == n) return false;
-    ++i;
-    for (int slot : {slot_uf, slot_ut}) {
-        while (i < n && is_ws(d[i])) ++i;
-        if (i + 2 > n || upper(d[i]) != 'U' || upper(d[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
-        i += 2;
-        while (i < n && is_blank(d[i])) ++i;
-        if (i == n || d[i] != ':') return false;
-        ++i;
-        while (i < n && is_blank(d[i])) ++i;
-        const std::size_t b = i;
-        if (i < n && upper(d[i]) == 'F') {
-            ++i;
-        } else {
-            while (i < n && is_digit(d[i])) ++i;
-        }
-        if (i == b) return false;
-        if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
-                            static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot), false})) {
-            return true;
-        }
-        while (i < n && is_blank(d[i])) ++i;
-        if (i < n && d[i] == ',') ++i;
-    }
-    // the CONFIG text: between quotes before the first '=' (a group has no other quotes); loops,
-    // not memchr: the distances are a few bytes
-    std::size_t q = i;
-    while (q < n && d[q] != '\'' && d[q] != '=') ++q;
-    if (q < n && d[q] == '\'') {
-        const std::size_t b = q + 1;
-        i = b;
-        while (i < n && d[i] != '\'') ++i;
+    if (frames) {
+        while (i < n && d[i] != ':') ++i;  // "   GPk:"
         if (i == n) return false;
-        if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
-                            static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot_config), false})) {
-            return true;
-        }
         ++i;
+        for (int slot : {slot_uf, slot_ut}) {
+            while (i < n && is_ws(d[i])) ++i;
+            if (i + 2 > n || upper(d[i]) != 'U' || upper(d[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
+            i += 2;
+            while (i < n && is_blank(d[i])) ++i;
+            if (i == n || d[i] != ':') return false;
+            ++i;
+            while (i < n && is_blank(d[i])) ++i;
+            const std::size_t b = i;
+            if (i < n && upper(d[i]) == 'F') {
+                ++i;
+            } else {
+                while (i < n && is_digit(d[i])) ++i;
+            }
+            if (i == b) return false;
+            if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                                static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot), false})) {
+                return true;
+            }
+            while (i < n && is_blank(d[i])) ++i;
+            if (i < n && d[i] == ',') ++i;
+        }
+        // the CONFIG text: between quotes before the first '=' (a group has no other quotes); loops,
+        // not memchr: the distances are a few bytes
+        std::size_t q = i;
+        while (q < n && d[q] != '\'' && d[q] != '=') ++q;
+        if (q < n && d[q] == '\'') {
+            const std::size_t b = q + 1;
+            i = b;
+            while (i < n && d[i] != '\'') ++i;
+            if (i == n) return false;
+            if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                                static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot_config), false})) {
+                return true;
+            }
+            ++i;
+        }
     }
     while (i < n) {
         const std::size_t at = find_equals(d, i, n);
@@ -386,7 +400,7 @@ bool scan_raw(std::string_view raw, Visit visit) {
             while (j < n && d[j] == '*') ++j;
             stars = true;
         } else {
-            while (j < n && is_number_char(d[j])) ++j;
+            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
             if (j < n && (d[j] == 'e' || d[j] == 'E')) {
                 exponent = true;
                 ++j;
@@ -407,10 +421,68 @@ bool scan_raw(std::string_view raw, Visit visit) {
     return true;
 }
 
+/// Visits the value tokens of g from the fields the reader recorded (PositionGroup::value_fields),
+/// in file order, without scanning the rest of `raw`; false (nothing visited) when they are not
+/// all known and in slot order, for the caller to scan_raw instead.
+template <class Visit>
+bool visit_recorded_values(const PositionGroup& g, Visit& visit) {
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
+    if (values > 9 || ext > 3) return false;
+    const auto& at = g.value_fields;
+    const std::size_t n = g.raw.size();
+    std::size_t last = 0;
+    for (std::size_t k = 0; k < values + ext; ++k) {
+        const std::size_t slot = k < values ? k : slot_extended + (k - values);
+        if (at[slot] <= last || at[slot] >= n) return false;
+        last = at[slot];
+    }
+    const char* d = g.raw.data();
+    for (std::size_t k = 0; k < values + ext; ++k) {
+        const std::size_t slot = k < values ? k : slot_extended + (k - values);
+        std::size_t j = at[slot];
+        const std::size_t field = j;
+        while (j < n && ls_internal::is_blank(d[j])) ++j;
+        const std::size_t b = j;
+        bool stars = false;
+        bool exponent = false;
+        if (j < n && d[j] == '*') {
+            while (j < n && d[j] == '*') ++j;
+            stars = true;
+        } else {
+            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
+            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
+                exponent = true;
+                ++j;
+                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
+                while (j < n && ls_internal::is_digit(d[j])) ++j;
+            }
+        }
+        if (!visit(RawToken{static_cast<std::uint32_t>(field), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(j), static_cast<std::int8_t>(slot), stars, exponent})) {
+            return true;
+        }
+    }
+    return true;
+}
+
+/// visit(token) for the tokens of g: the values from the recorded fields when `frames` is false
+/// and they are known, else every token by scan_raw (UF, UT and CONFIG too when `frames`).
+template <class Visit>
+bool visit_tokens(const PositionGroup& g, Visit visit, bool frames) {
+    if (!frames && visit_recorded_values(g, visit)) return true;
+    return scan_raw(g.raw, visit, frames);
+}
+
 /// The format of a value token of `raw`: the usual 3 decimals without a call.
 inline NumberFormat token_format(const char* raw, const RawToken& tok) noexcept {
     const std::size_t len = tok.end - tok.begin;
-    if (!tok.exponent && len >= 4 && raw[tok.end - 4] == '.') return NumberFormat{};
+    // ".ddd" at the end: plain with 3 decimals (an exponent ends in its digits after e, E or a sign)
+    const char* e = raw + tok.end;
+    if (!tok.exponent && len >= 4 && e[-4] == '.' && ls_internal::is_digit(e[-3]) && ls_internal::is_digit(e[-2]) &&
+        ls_internal::is_digit(e[-1])) {
+        return NumberFormat{};
+    }
     return ls_internal::number_format({raw + tok.begin, len});
 }
 
@@ -431,9 +503,9 @@ double slot_value(const GroupValues& g, int slot) noexcept {
 /// True when a and b have the same layout: group, representation, axes, their units and flags.
 bool same_layout(const GroupValues& a, const GroupValues& b) noexcept {
     if (a.group != b.group || a.representation != b.representation || a.taught != b.taught ||
-        a.has_config != b.has_config || a.untaught_xyzwpr != b.untaught_xyzwpr || a.uframe.has_value() != b.uframe.has_value() ||
-        a.utool.has_value() != b.utool.has_value() || a.joints.size() != b.joints.size() ||
-        a.extended_axes.size() != b.extended_axes.size()) {
+        a.has_config != b.has_config || a.untaught_xyzwpr != b.untaught_xyzwpr ||
+        a.uframe.has_value() != b.uframe.has_value() || a.utool.has_value() != b.utool.has_value() ||
+        a.joints.size() != b.joints.size() || a.extended_axes.size() != b.extended_axes.size()) {
         return false;
     }
     for (std::size_t k = 0; k < a.joints.size(); ++k) {
@@ -475,45 +547,50 @@ bool patch_group(std::string& out, const PositionGroup& g) {
     std::size_t seen = 0;
     bool bad = false;
     char buf[64];
-    const bool scanned = scan_raw(g.raw, [&](const RawToken& tok) {
-        std::string_view text;
-        const int s = tok.slot;
-        ++seen;
-        if (s == slot_uf || s == slot_ut) {
-            const std::optional<int>& now = s == slot_uf ? g.uframe : g.utool;
-            const std::optional<int>& was = s == slot_uf ? o.uframe : o.utool;
-            if (now == was) return true;
-            text = {buf, static_cast<std::size_t>(std::to_chars(buf, buf + 16, *now).ptr - buf)};
-        } else if (s == slot_config) {
-            if (!g.has_config) return !(bad = true);
-            if (!config_changed) return true;
-            text = config;
-        } else {
-            if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
-                                                : static_cast<std::size_t>(s - slot_extended) >= ext)) {
-                return !(bad = true);
+    // (scan_raw visits UF, UT and CONFIG too when they changed, or when a CONFIG text holds '=')
+    const bool frames = g.uframe != o.uframe || g.utool != o.utool || config_changed || !values_from_first_equals(g);
+    const bool scanned = visit_tokens(
+        g,
+        [&](const RawToken& tok) {
+            std::string_view text;
+            const int s = tok.slot;
+            ++seen;
+            if (s == slot_uf || s == slot_ut) {
+                const std::optional<int>& now = s == slot_uf ? g.uframe : g.utool;
+                const std::optional<int>& was = s == slot_uf ? o.uframe : o.utool;
+                if (now == was) return true;
+                text = {buf, static_cast<std::size_t>(std::to_chars(buf, buf + 16, *now).ptr - buf)};
+            } else if (s == slot_config) {
+                if (!g.has_config) return !(bad = true);
+                if (!config_changed) return true;
+                text = config;
+            } else {
+                if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                                    : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+                    return !(bad = true);
+                }
+                const double now = slot_value(g, s);
+                const double was = slot_value(o, s);
+                if (now == was) return true;
+                const NumberFormat f = token_format(raw, tok);
+                if (ls_internal::prints_same_in(now, was, f)) return true;
+                text = format_in(now, f, buf);
             }
-            const double now = slot_value(g, s);
-            const double was = slot_value(o, s);
-            if (now == was) return true;
-            const NumberFormat f = token_format(raw, tok);
-            if (ls_internal::prints_same_in(now, was, f)) return true;
-            text = format_in(now, f, buf);
-        }
-        std::memcpy(p, raw + prev, tok.field - prev);
-        p += tok.field - prev;
-        const std::size_t width = tok.end - tok.field;
-        const std::size_t least = text.size() + (tok.begin > tok.field ? 1 : 0);
-        const std::size_t pad = (width > least ? width : least) - text.size();
-        std::memset(p, ' ', pad);
-        p += pad;
-        if (!text.empty()) std::memcpy(p, text.data(), text.size());
-        p += text.size();
-        prev = tok.end;
-        return true;
-    });
-    // every token seen once: UF, UT, the CONFIG text when the group has one, every value
-    if (!scanned || bad || seen != 2 + (g.has_config ? 1 : 0) + values + ext) return false;
+            std::memcpy(p, raw + prev, tok.field - prev);
+            p += tok.field - prev;
+            const std::size_t width = tok.end - tok.field;
+            const std::size_t least = text.size() + (tok.begin > tok.field ? 1 : 0);
+            const std::size_t pad = (width > least ? width : least) - text.size();
+            std::memset(p, ' ', pad);
+            p += pad;
+            if (!text.empty()) std::memcpy(p, text.data(), text.size());
+            p += text.size();
+            prev = tok.end;
+            return true;
+        },
+        frames);
+    // every token seen once: UF, UT, the CONFIG text when the group has one (when scanned), every value
+    if (!scanned || bad || seen != (frames ? 2 + (g.has_config ? 1 : 0) : 0) + values + ext) return false;
     std::memcpy(p, raw + prev, g.raw.size() - prev);
     p += g.raw.size() - prev;
     out.append(start, static_cast<std::size_t>(p - start));
@@ -884,7 +961,7 @@ bool ls_internal::prints_same_in(double a, double b, const NumberFormat& f) {
     char ba[64];
     char bb[64];
     if (!f.exponent) {
-        static constexpr double unit[] = {1e0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8,
+        static constexpr double unit[] = {1e0,  1e-1,  1e-2,  1e-3,  1e-4,  1e-5,  1e-6,  1e-7,  1e-8,
                                           1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15, 1e-16, 1e-17};
         if (std::abs(a - b) > 1.1 * unit[f.decimals]) return false;  // most edited values
         return plain_key(a, f.decimals, ba) == plain_key(b, f.decimals, bb);
@@ -904,25 +981,28 @@ std::optional<bool> values_print_same(NewValue new_value, const PositionGroup& g
     std::size_t seen = 0;
     bool same = true;
     bool bad = false;
-    const bool scanned = scan_raw(g.raw, [&](const RawToken& tok) {
-        if (tok.slot >= slot_uf) return true;
-        const int s = tok.slot;
-        if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
-                                            : static_cast<std::size_t>(s - slot_extended) >= ext)) {
-            bad = true;
-            return false;
-        }
-        ++seen;
-        const double a = new_value(s);
-        const double b = slot_value(g, s);
-        if (a == b) return true;
-        const NumberFormat f = token_format(g.raw.data(), tok);
-        if (!ls_internal::prints_same_in(a, b, f)) {
-            same = false;
-            return false;
-        }
-        return true;
-    });
+    const bool scanned = visit_tokens(
+        g,
+        [&](const RawToken& tok) {
+            if (tok.slot >= slot_uf) return true;
+            const int s = tok.slot;
+            if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                                : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+                bad = true;
+                return false;
+            }
+            ++seen;
+            const double a = new_value(s);
+            const double b = slot_value(g, s);
+            if (a == b) return true;
+            const NumberFormat f = token_format(g.raw.data(), tok);
+            if (!ls_internal::prints_same_in(a, b, f)) {
+                same = false;
+                return false;
+            }
+            return true;
+        },
+        !values_from_first_equals(g));
     if (!scanned || bad) return std::nullopt;
     if (!same) return false;
     if (seen != values + ext) return std::nullopt;

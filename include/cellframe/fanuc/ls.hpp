@@ -209,6 +209,10 @@ struct PositionGroup : GroupValues {
     /// export; meaning not publicly documented, see docs/fanuc-ls.md), "" for X Y Z W P R.
     std::string name_prefix;
     std::size_t source_line = 0;  ///< 1-based line of "GPk:"
+    /// Where the field of each value starts in `raw` (just after its '='): X..R or J1..J9 at
+    /// 0..8, E1..E3 at 9..11; 0 where not known (beyond 255 bytes). Set by the reader so that the
+    /// writer patches a changed group without scanning `raw` for its values (docs/fanuc-ls.md).
+    std::array<std::uint8_t, 12> value_fields{};
 };
 
 /// A position P[n] of /POS with its groups.
