@@ -743,6 +743,7 @@ private:
                 c_.fail("'GP<n>:' starting a motion group, or '};' closing P[" + std::to_string(p.number) + "]");
             }
             PositionGroup& g = p.groups.emplace_back();  // in place: a PositionGroup is ~450 bytes
+            group_start_ = group_start;
             parse_group(p, g);
             c_.skip_ws();
             const std::size_t group_end = std::max(c_.line_start(), last_token_end_);
@@ -998,6 +999,16 @@ private:
             }
             c_.skip_blanks();
             if (!c_.accept('=')) c_.fail(detail::message("'=' after ", w));
+            {
+                // where the value's field starts in the group's raw text, for the writer
+                const std::size_t at = c_.pos() - group_start_;
+                const int slot = ax->kind == AxisKind::Extended ? 8 + ax->index
+                                 : ax->kind == AxisKind::Joint  ? ax->index - 1
+                                                                : ax->index;
+                if (slot >= 0 && slot < 12) {
+                    g.value_fields[static_cast<std::size_t>(slot)] = at < 256 ? static_cast<std::uint8_t>(at) : 0;
+                }
+            }
             c_.skip_blanks();
             // value: a number or ******** (any value of any group may be untaught)
             const std::size_t val_line = c_.line();
@@ -1014,11 +1025,19 @@ private:
                 const std::string_view num = c_.slice(a, c_.pos());
                 value_text = num;
                 if (c_.peek() == ',' && is_digit(c_.peek(1))) fail_decimal_comma(a, val_line, val_col);
+                bool parsed = false;
                 if ((c_.peek() == 'E' || c_.peek() == 'e') && !num.empty() &&
                     (is_digit(c_.peek(1)) || ((c_.peek(1) == '+' || c_.peek(1) == '-') && is_digit(c_.peek(2))))) {
-                    fail_exponent(a, val_line, val_col);
+                    // exponent notation (offline tools write "-4.710107e-01"): kept verbatim, and a
+                    // changed value is written in the same notation (docs/fanuc-ls.md)
+                    c_.skip_in_line(c_.peek(1) == '+' || c_.peek(1) == '-' ? 2 : 1);
+                    c_.skip_in_line(c_.span(is_digit));
+                    value_text = c_.slice(a, c_.pos());
+                    parsed = parse_ls_number(value_text, value);
+                } else {
+                    parsed = parse_number(num, value);
                 }
-                if (!parse_number(num, value)) {
+                if (!parsed) {
                     if (num.empty()) {
                         c_.fail_at(
                             val_line, val_col,
@@ -1028,8 +1047,8 @@ private:
                                             " has no value: a controller writes a number (550.000, -.063) "
                                             "or ******** for an untaught value"));
                     }
-                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w), quote_excerpt(num),
-                               "values are written like 550.000, -.063 or ********");
+                    c_.fail_at(val_line, val_col, detail::message("a number or ******** for ", w),
+                               quote_excerpt(value_text), "values are written like 550.000, -.063 or ********");
                 }
             }
             c_.skip_blanks();
@@ -1137,23 +1156,10 @@ private:
                                          "again from the controller, or replace the decimal commas in /POS by points"));
     }
 
-    [[noreturn]] void fail_exponent(std::size_t a, std::size_t line, std::size_t column) const {
-        const std::string_view token = number_token(a);
-        double v = 0.0;
-        const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-        // the plain decimal only when a controller could hold it (format_ls_number refuses the rest)
-        const std::string plain = ec == std::errc() && std::abs(v) <= tol::max_length_mm
-                                      ? detail::message(" (", format_ls_number(v), ")")
-                                      : std::string();
-        c_.fail_cause_at(line, column,
-                         detail::message("exponent in '", token, "': FANUC writes plain decimals", plain,
-                                         "; the values were written by a spreadsheet or a script — copy the file "
-                                         "again from the controller, or write the values as plain decimals"));
-    }
-
     Program& prog_;
     PosCursor c_;
-    std::size_t pos_line_ = 0;  ///< the line of "/POS"
+    std::size_t group_start_ = 0;  ///< offset of the raw text of the group being parsed
+    std::size_t pos_line_ = 0;     ///< the line of "/POS"
     bool unterminated_ = false;
     bool header_done_ = false;
     std::size_t complete_ = 0;                   ///< the positions read to their "};"

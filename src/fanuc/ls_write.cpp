@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -187,6 +188,412 @@ bool prints_same_axes(const std::vector<AxisValue>& a, const std::vector<AxisVal
         if (a[i].unit != b[i].unit || a[i].untaught != b[i].untaught) return false;
         if (!a[i].untaught && !prints_same_value(a[i].value, b[i].value)) return false;
     }
+    return true;
+}
+
+// ---- numbers in the format of their token (groups read from a file) ----------------------------
+
+using ls_internal::NumberFormat;
+
+/// The text of a value in the format of its token: plain with the token's decimals, the leading
+/// zero of |v| < 1 dropped (".215", "-.063") as controllers write it, and every value that rounds
+/// to zero written as zero ("0.000", "0.000000", "0.00"); or in exponent notation with the
+/// token's mantissa digits, exponent letter, '+' and exponent digits. (Controllers write a tiny
+/// non-zero value ".000" or "-.000"; a computed value that rounds to zero is rounding noise whose
+/// sign means nothing — a joint at 0.000 shifted and shifted back is 1e-14 — so it is written as
+/// the zero it stands for, as the regenerating writer does: docs/fanuc-ls.md, section 3.)
+/// `buf` has 64 bytes; returns the text in it. Throws as check_value.
+std::string_view format_in(double v, const NumberFormat& f, char* buf) {
+    check_value(v);
+    char* const end = buf + 64;
+    if (!f.exponent && f.decimals == 3 && f.point) {
+        const char* s = put_number_before(end, print_key(v));
+        return {s, static_cast<std::size_t>(end - s)};
+    }
+    if (!f.exponent) {
+        const auto r = std::to_chars(buf + 1, end, v == 0.0 ? 0.0 : v, std::chars_format::fixed, f.decimals);
+        char* s = buf + 1;
+        char* e = r.ptr;
+        const bool zero =
+            std::string_view(s, static_cast<std::size_t>(e - s)).find_first_of("123456789") == std::string_view::npos;
+        if (zero) {
+            if (*s == '-') ++s;  // "0.000000": every value that rounds to zero
+        } else {
+            // drop the leading zero before the point (".5", "-.063"), as controllers write it
+            const bool neg = *s == '-';
+            char* digit = neg ? s + 1 : s;
+            if (digit[0] == '0' && digit + 1 < e && digit[1] == '.') {
+                if (neg) {
+                    digit[0] = '-';
+                    s = digit;
+                } else {
+                    s = digit + 1;
+                }
+            }
+        }
+        if (f.point && f.decimals == 0) *e++ = '.';
+        return {s, static_cast<std::size_t>(e - s)};
+    }
+    // exponent notation: the mantissa as printf's %.*e writes it, then the exponent as the token's
+    char tmp[64];
+    const int n = std::snprintf(tmp, sizeof tmp, "%.*e", static_cast<int>(f.decimals), v == 0.0 ? 0.0 : v);
+    const std::string_view t(tmp, static_cast<std::size_t>(n));
+    const std::size_t epos = t.find('e');
+    const std::string_view mantissa = t.substr(0, epos);
+    const int exp10 = std::atoi(tmp + epos + 1);
+    char* p = buf;
+    std::memcpy(p, mantissa.data(), mantissa.size());
+    p += mantissa.size();
+    if (f.point && f.decimals == 0) *p++ = '.';
+    *p++ = f.exp_letter;
+    if (exp10 < 0) {
+        *p++ = '-';
+    } else if (f.exp_plus) {
+        *p++ = '+';
+    }
+    char digits[8];
+    const auto dr = std::to_chars(digits, digits + sizeof digits, exp10 < 0 ? -exp10 : exp10);
+    const auto nd = static_cast<std::size_t>(dr.ptr - digits);
+    for (std::size_t k = nd; k < f.exp_digits; ++k) *p++ = '0';
+    std::memcpy(p, digits, nd);
+    p += nd;
+    return {buf, static_cast<std::size_t>(p - buf)};
+}
+
+/// What a plain value prints as with `decimals` (≠ 3) digits, as a comparable text: the text of
+/// to_chars, without the sign when every digit is zero (all values that round to zero are zero).
+std::string_view plain_key(double v, int decimals, char* buf) {
+    const auto r = std::to_chars(buf, buf + 64, v, std::chars_format::fixed, decimals);
+    std::string_view s(buf, static_cast<std::size_t>(r.ptr - buf));
+    if (!s.empty() && s.front() == '-' && s.find_first_of("123456789") == std::string_view::npos) s.remove_prefix(1);
+    return s;
+}
+
+// ---- the tokens of a group's raw text ----------------------------------------------------------
+
+/// Slots of the tokens of a group: X..R (0..5) or J1..J9 (0..8), E1..E3 (9..11), UF, UT, CONFIG.
+constexpr int slot_extended = 9;
+constexpr int slot_uf = 12;
+constexpr int slot_ut = 13;
+constexpr int slot_config = 14;
+constexpr int slot_count = 15;
+
+/// One token of a group's raw: its field (from just after '=' or ':', blanks included, or the
+/// CONFIG text between the quotes), where the number starts and where it ends.
+struct RawToken {
+    std::uint32_t field = 0;
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+    std::int8_t slot = -1;
+    bool stars = false;
+    bool exponent = false;  ///< the number has an exponent
+};
+
+/// The characters of a number before an exponent: digits, '.', '-', '+' (a table: one load a byte).
+constexpr std::array<bool, 256> number_chars = [] {
+    std::array<bool, 256> t{};
+    for (char c : std::string_view("0123456789.-+")) t[static_cast<unsigned char>(c)] = true;
+    return t;
+}();
+
+/// True when scan_raw may start at the first '=' of g's raw text: nothing before the values holds
+/// one (a CONFIG text kept as found might).
+inline bool values_from_first_equals(const PositionGroup& g) noexcept {
+    return !g.has_config || g.config_text.find('=') == std::string::npos;
+}
+
+/// Offset of the first '=' in d[from, n), or n: eight bytes per step (the values of a group are
+/// ~25 bytes apart), then byte by byte.
+inline std::size_t find_equals(const char* d, std::size_t from, std::size_t n) noexcept {
+    std::size_t k = from;
+    if constexpr (std::endian::native == std::endian::little) {
+        constexpr std::uint64_t ones = 0x0101010101010101ULL;
+        constexpr std::uint64_t highs = 0x8080808080808080ULL;
+        while (k + 8 <= n) {
+            std::uint64_t w = 0;
+            std::memcpy(&w, d + k, 8);
+            const std::uint64_t x = w ^ (ones * static_cast<std::uint8_t>('='));
+            // the lowest flagged byte is the first '=' (a borrow only flags bytes above a zero)
+            const std::uint64_t t = (x - ones) & ~x & highs;
+            if (t != 0) return k + static_cast<std::size_t>(std::countr_zero(t)) / 8;
+            k += 8;
+        }
+    }
+    while (k < n && d[k] != '=') ++k;
+    return k;
+}
+
+/// Scans a group's raw text as the reader accepted it, calling visit(token) for each token in file
+/// order (UF, UT, CONFIG, then the values); visit returns false to stop (the scan then returns
+/// true). False when the text is not as expected (the caller then writes the group regenerated).
+/// The values are found by their '=' (the text between is names, units and separators):
+/// this runs for every changed group.
+/// `frames`: visit UF, UT and the CONFIG text too; else the scan starts at the first '=' (the
+/// caller checks that the CONFIG text holds none, see values_from).
+template <class Visit>
+bool scan_raw(std::string_view raw, Visit visit, bool frames) {
+    using ls_internal::is_blank;
+    using ls_internal::is_digit;
+    using ls_internal::is_word;
+    using ls_internal::is_ws;
+    using ls_internal::upper;
+    const std::size_t n = raw.size();
+    const char* d = raw.data();
+    std::size_t i = 0;
+    if (frames) {
+        while (i < n && d[i] != ':') ++i;  // "   GPk:"
+        if (i == n) return false;
+        ++i;
+        for (int slot : {slot_uf, slot_ut}) {
+            while (i < n && is_ws(d[i])) ++i;
+            if (i + 2 > n || upper(d[i]) != 'U' || upper(d[i + 1]) != (slot == slot_uf ? 'F' : 'T')) return false;
+            i += 2;
+            while (i < n && is_blank(d[i])) ++i;
+            if (i == n || d[i] != ':') return false;
+            ++i;
+            while (i < n && is_blank(d[i])) ++i;
+            const std::size_t b = i;
+            if (i < n && upper(d[i]) == 'F') {
+                ++i;
+            } else {
+                while (i < n && is_digit(d[i])) ++i;
+            }
+            if (i == b) return false;
+            if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                                static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot), false})) {
+                return true;
+            }
+            while (i < n && is_blank(d[i])) ++i;
+            if (i < n && d[i] == ',') ++i;
+        }
+        // the CONFIG text: between quotes before the first '=' (a group has no other quotes); loops,
+        // not memchr: the distances are a few bytes
+        std::size_t q = i;
+        while (q < n && d[q] != '\'' && d[q] != '=') ++q;
+        if (q < n && d[q] == '\'') {
+            const std::size_t b = q + 1;
+            i = b;
+            while (i < n && d[i] != '\'') ++i;
+            if (i == n) return false;
+            if (!visit(RawToken{static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b),
+                                static_cast<std::uint32_t>(i), static_cast<std::int8_t>(slot_config), false})) {
+                return true;
+            }
+            ++i;
+        }
+    }
+    while (i < n) {
+        const std::size_t at = find_equals(d, i, n);
+        if (at == n) break;
+        std::size_t e = at;
+        while (e > i && is_blank(d[e - 1])) --e;
+        std::size_t w = e;
+        while (w > i && is_word(d[w - 1])) --w;
+        const auto ax = ls_internal::axis_name({d + w, e - w});
+        if (!ax) return false;
+        std::size_t j = at + 1;
+        while (j < n && is_blank(d[j])) ++j;
+        const std::size_t b = j;
+        bool stars = false;
+        bool exponent = false;
+        if (j < n && d[j] == '*') {
+            while (j < n && d[j] == '*') ++j;
+            stars = true;
+        } else {
+            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
+            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
+                exponent = true;
+                ++j;
+                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
+                while (j < n && is_digit(d[j])) ++j;
+            }
+        }
+        if (j == b) return false;
+        const int slot = ax->kind == ls_internal::AxisKind::Extended ? slot_extended + ax->index - 1
+                         : ax->kind == ls_internal::AxisKind::Joint  ? ax->index - 1
+                                                                     : ax->index;
+        if (!visit(RawToken{static_cast<std::uint32_t>(at + 1), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(j), static_cast<std::int8_t>(slot), stars, exponent})) {
+            return true;
+        }
+        i = j;
+    }
+    return true;
+}
+
+/// Visits the value tokens of g from the fields the reader recorded (PositionGroup::value_fields),
+/// in file order, without scanning the rest of `raw`; false (nothing visited) when they are not
+/// all known and in slot order, for the caller to scan_raw instead.
+template <class Visit>
+bool visit_recorded_values(const PositionGroup& g, Visit& visit) {
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
+    if (values > 9 || ext > 3) return false;
+    const auto& at = g.value_fields;
+    const std::size_t n = g.raw.size();
+    std::size_t last = 0;
+    for (std::size_t k = 0; k < values + ext; ++k) {
+        const std::size_t slot = k < values ? k : slot_extended + (k - values);
+        if (at[slot] <= last || at[slot] >= n) return false;
+        last = at[slot];
+    }
+    const char* d = g.raw.data();
+    for (std::size_t k = 0; k < values + ext; ++k) {
+        const std::size_t slot = k < values ? k : slot_extended + (k - values);
+        std::size_t j = at[slot];
+        const std::size_t field = j;
+        while (j < n && ls_internal::is_blank(d[j])) ++j;
+        const std::size_t b = j;
+        bool stars = false;
+        bool exponent = false;
+        if (j < n && d[j] == '*') {
+            while (j < n && d[j] == '*') ++j;
+            stars = true;
+        } else {
+            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
+            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
+                exponent = true;
+                ++j;
+                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
+                while (j < n && ls_internal::is_digit(d[j])) ++j;
+            }
+        }
+        if (!visit(RawToken{static_cast<std::uint32_t>(field), static_cast<std::uint32_t>(b),
+                            static_cast<std::uint32_t>(j), static_cast<std::int8_t>(slot), stars, exponent})) {
+            return true;
+        }
+    }
+    return true;
+}
+
+/// visit(token) for the tokens of g: the values from the recorded fields when `frames` is false
+/// and they are known, else every token by scan_raw (UF, UT and CONFIG too when `frames`).
+template <class Visit>
+bool visit_tokens(const PositionGroup& g, Visit visit, bool frames) {
+    if (!frames && visit_recorded_values(g, visit)) return true;
+    return scan_raw(g.raw, visit, frames);
+}
+
+/// The format of a value token of `raw`: the usual 3 decimals without a call.
+inline NumberFormat token_format(const char* raw, const RawToken& tok) noexcept {
+    const std::size_t len = tok.end - tok.begin;
+    // ".ddd" at the end: plain with 3 decimals (an exponent ends in its digits after e, E or a sign)
+    const char* e = raw + tok.end;
+    if (!tok.exponent && len >= 4 && e[-4] == '.' && ls_internal::is_digit(e[-3]) && ls_internal::is_digit(e[-2]) &&
+        ls_internal::is_digit(e[-1])) {
+        return NumberFormat{};
+    }
+    return ls_internal::number_format({raw + tok.begin, len});
+}
+
+/// The value of a slot (0..11) of a group.
+double slot_value(const GroupValues& g, int slot) noexcept {
+    if (slot >= slot_extended) return g.extended_axes[static_cast<std::size_t>(slot - slot_extended)].value;
+    if (g.representation == Representation::Joint) return g.joints[static_cast<std::size_t>(slot)].value;
+    switch (slot) {
+        case 0: return g.xyzwpr.x;
+        case 1: return g.xyzwpr.y;
+        case 2: return g.xyzwpr.z;
+        case 3: return g.xyzwpr.w;
+        case 4: return g.xyzwpr.p;
+        default: return g.xyzwpr.r;
+    }
+}
+
+/// True when a and b have the same layout: group, representation, axes, their units and flags.
+bool same_layout(const GroupValues& a, const GroupValues& b) noexcept {
+    if (a.group != b.group || a.representation != b.representation || a.taught != b.taught ||
+        a.has_config != b.has_config || a.untaught_xyzwpr != b.untaught_xyzwpr ||
+        a.uframe.has_value() != b.uframe.has_value() || a.utool.has_value() != b.utool.has_value() ||
+        a.joints.size() != b.joints.size() || a.extended_axes.size() != b.extended_axes.size()) {
+        return false;
+    }
+    for (std::size_t k = 0; k < a.joints.size(); ++k) {
+        if (a.joints[k].unit != b.joints[k].unit || a.joints[k].untaught != b.joints[k].untaught) return false;
+    }
+    for (std::size_t k = 0; k < a.extended_axes.size(); ++k) {
+        if (a.extended_axes[k].unit != b.extended_axes[k].unit ||
+            a.extended_axes[k].untaught != b.extended_axes[k].untaught) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/// Writes a changed group read from a file by patching its raw text: every token whose value
+/// prints as read in the token's own format is kept byte for byte, a changed value is written in
+/// its token's format right-aligned in the token's field (the blanks after '=' belong to it; a
+/// longer number widens the field, keeping one blank after '=' where there was one), UF, UT and
+/// CONFIG only when they changed. False (nothing written) when the layout changed or the raw
+/// text is not as expected: the caller regenerates the group.
+bool patch_group(std::string& out, const PositionGroup& g) {
+    const GroupValues& o = g.original;
+    if (!same_layout(g, o) || !g.taught) return false;
+    if ((g.uframe && *g.uframe < 0) || (g.utool && *g.utool < 0)) return false;  // write_group refuses
+    std::string config;
+    const bool config_changed = g.has_config && g.config_parsed && g.config != o.config;
+    if (config_changed) config = g.config.to_string();
+    // the patched text goes to a buffer on the stack (a resize of `out` would clear the room
+    // first); a token grows by at most 32 bytes (a number is at most 26 characters, see format_in)
+    const std::size_t most = g.raw.size() + slot_count * 32 + config.size();
+    char local[1024];
+    std::string heap;
+    char* const start = most <= sizeof local ? local : (heap.resize(most), heap.data());
+    char* p = start;
+    const char* raw = g.raw.data();
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
+    std::size_t prev = 0;
+    std::size_t seen = 0;
+    bool bad = false;
+    char buf[64];
+    // (scan_raw visits UF, UT and CONFIG too when they changed, or when a CONFIG text holds '=')
+    const bool frames = g.uframe != o.uframe || g.utool != o.utool || config_changed || !values_from_first_equals(g);
+    const bool scanned = visit_tokens(
+        g,
+        [&](const RawToken& tok) {
+            std::string_view text;
+            const int s = tok.slot;
+            ++seen;
+            if (s == slot_uf || s == slot_ut) {
+                const std::optional<int>& now = s == slot_uf ? g.uframe : g.utool;
+                const std::optional<int>& was = s == slot_uf ? o.uframe : o.utool;
+                if (now == was) return true;
+                text = {buf, static_cast<std::size_t>(std::to_chars(buf, buf + 16, *now).ptr - buf)};
+            } else if (s == slot_config) {
+                if (!g.has_config) return !(bad = true);
+                if (!config_changed) return true;
+                text = config;
+            } else {
+                if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                                    : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+                    return !(bad = true);
+                }
+                const double now = slot_value(g, s);
+                const double was = slot_value(o, s);
+                if (now == was) return true;
+                const NumberFormat f = token_format(raw, tok);
+                if (ls_internal::prints_same_in(now, was, f)) return true;
+                text = format_in(now, f, buf);
+            }
+            std::memcpy(p, raw + prev, tok.field - prev);
+            p += tok.field - prev;
+            const std::size_t width = tok.end - tok.field;
+            const std::size_t least = text.size() + (tok.begin > tok.field ? 1 : 0);
+            const std::size_t pad = (width > least ? width : least) - text.size();
+            std::memset(p, ' ', pad);
+            p += pad;
+            if (!text.empty()) std::memcpy(p, text.data(), text.size());
+            p += text.size();
+            prev = tok.end;
+            return true;
+        },
+        frames);
+    // every token seen once: UF, UT, the CONFIG text when the group has one (when scanned), every value
+    if (!scanned || bad || seen != (frames ? 2 + (g.has_config ? 1 : 0) : 0) + values + ext) return false;
+    std::memcpy(p, raw + prev, g.raw.size() - prev);
+    p += g.raw.size() - prev;
+    out.append(start, static_cast<std::size_t>(p - start));
     return true;
 }
 
@@ -442,9 +849,12 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
     }
     for (const auto& g : p.groups) {
         // (prints_same is true for values equal to those read, so no `g == g.original` first)
-        const bool keep = !g.raw.empty() && ls_internal::prints_same(g, g.original);
-        if (keep) {
+        // a group read from a file: its raw text while the values are those read, else patched
+        // (patch_group); a group not read from a file, or whose layout changed, is regenerated
+        if (!g.raw.empty() && static_cast<const GroupValues&>(g) == g.original) {
             out += g.raw;
+        } else if (!g.raw.empty() && patch_group(out, g)) {
+            // patched
         } else {
             std::string_view geol = first_eol(g.raw);
             if (geol.empty()) geol = eol();
@@ -519,6 +929,103 @@ bool ls_internal::prints_same_xyzwpr(const Xyzwpr& a, const Xyzwpr& b, const std
     return (untaught[0] || prints_same_value(a.x, b.x)) && (untaught[1] || prints_same_value(a.y, b.y)) &&
            (untaught[2] || prints_same_value(a.z, b.z)) && (untaught[3] || prints_same_value(a.w, b.w)) &&
            (untaught[4] || prints_same_value(a.p, b.p)) && (untaught[5] || prints_same_value(a.r, b.r));
+}
+
+ls_internal::NumberFormat ls_internal::number_format(std::string_view token) noexcept {
+    NumberFormat f;
+    std::size_t k = 0;
+    const std::size_t n = token.size();
+    while (k < n && token[k] != '.' && token[k] != 'e' && token[k] != 'E') ++k;
+    std::size_t decimals = 0;
+    f.point = k < n && token[k] == '.';
+    if (f.point) {
+        ++k;
+        while (k < n && token[k] != 'e' && token[k] != 'E') ++k, ++decimals;
+    }
+    f.decimals = static_cast<std::uint8_t>(decimals < 17 ? decimals : 17);  // a double holds 17 digits
+    if (k < n) {
+        f.exponent = true;
+        f.exp_letter = token[k++];
+        f.exp_plus = k < n && (token[k] == '+' || token[k] == '-');  // "e-01": signed exponents
+        if (f.exp_plus) ++k;
+        f.exp_digits = static_cast<std::uint8_t>(n - k < 4 ? n - k : 4);
+    }
+    return f;
+}
+
+bool ls_internal::prints_same_in(double a, double b, const NumberFormat& f) {
+    if (a == b) return true;
+    if (!f.exponent && f.decimals == 3) return prints_same_value(a, b);
+    check_value(a);
+    check_value(b);
+    char ba[64];
+    char bb[64];
+    if (!f.exponent) {
+        static constexpr double unit[] = {1e0,  1e-1,  1e-2,  1e-3,  1e-4,  1e-5,  1e-6,  1e-7,  1e-8,
+                                          1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15, 1e-16, 1e-17};
+        if (std::abs(a - b) > 1.1 * unit[f.decimals]) return false;  // most edited values
+        return plain_key(a, f.decimals, ba) == plain_key(b, f.decimals, bb);
+    }
+    return format_in(a, f, ba) == format_in(b, f, bb);
+}
+
+namespace {
+
+/// prints_same_in for the values new_value(slot) and those of the taught group g read from a
+/// file, each in the format of its token in g.raw; the scan stops at the first value that changed
+/// (a shift: at X). nullopt when g.raw does not hold g's values as expected.
+template <class NewValue>
+std::optional<bool> values_print_same(NewValue new_value, const PositionGroup& g) {
+    const std::size_t values = g.representation == Representation::Cartesian ? 6 : g.joints.size();
+    const std::size_t ext = g.extended_axes.size();
+    std::size_t seen = 0;
+    bool same = true;
+    bool bad = false;
+    const bool scanned = visit_tokens(
+        g,
+        [&](const RawToken& tok) {
+            if (tok.slot >= slot_uf) return true;
+            const int s = tok.slot;
+            if (tok.stars || (s < slot_extended ? static_cast<std::size_t>(s) >= values
+                                                : static_cast<std::size_t>(s - slot_extended) >= ext)) {
+                bad = true;
+                return false;
+            }
+            ++seen;
+            const double a = new_value(s);
+            const double b = slot_value(g, s);
+            if (a == b) return true;
+            const NumberFormat f = token_format(g.raw.data(), tok);
+            if (!ls_internal::prints_same_in(a, b, f)) {
+                same = false;
+                return false;
+            }
+            return true;
+        },
+        !values_from_first_equals(g));
+    if (!scanned || bad) return std::nullopt;
+    if (!same) return false;
+    if (seen != values + ext) return std::nullopt;
+    return true;
+}
+
+}  // namespace
+
+bool ls_internal::prints_same_as_written(const GroupValues& nv, const PositionGroup& g) {
+    if (g.raw.empty() || !same_layout(nv, g) || !g.taught) return prints_same(nv, g);
+    if (nv.uframe != g.uframe || nv.utool != g.utool || (nv.has_config && nv.config != g.config)) return false;
+    const auto same = values_print_same([&](int slot) { return slot_value(nv, slot); }, g);
+    return same ? *same : prints_same(nv, g);
+}
+
+bool ls_internal::prints_same_xyzwpr_as_written(const Xyzwpr& v, const PositionGroup& g) {
+    if (g.raw.empty() || !g.taught || g.representation != Representation::Cartesian) {
+        return prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
+    }
+    const double w[6] = {v.x, v.y, v.z, v.w, v.p, v.r};
+    const auto same = values_print_same(
+        [&](int slot) { return slot < 6 ? w[static_cast<std::size_t>(slot) % 6] : slot_value(g, slot); }, g);
+    return same ? *same : prints_same_xyzwpr(v, g.xyzwpr, g.untaught_xyzwpr);
 }
 
 // ---- public ----------------------------------------------------------------------------------
