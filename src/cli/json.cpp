@@ -212,7 +212,8 @@ namespace {
 
 json summary_json(const fanuc::EditReport& r) {
     json summary = json::object();
-    for (fanuc::EditStatus s : all_edit_statuses) summary[std::string(fanuc::to_string(s))] = r.count(s);
+    const StatusCounts n(r);
+    for (fanuc::EditStatus s : all_edit_statuses) summary[std::string(fanuc::to_string(s))] = n[s];
     return summary;
 }
 

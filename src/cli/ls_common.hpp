@@ -14,6 +14,7 @@
 #include <concepts>
 #include <cstddef>
 #include <filesystem>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <string>
@@ -217,6 +218,22 @@ inline constexpr fanuc::EditStatus all_edit_statuses[] = {
     fanuc::EditStatus::Untaught,    fanuc::EditStatus::Incremental,  fanuc::EditStatus::PrefixedNames,
     fanuc::EditStatus::NotSelected, fanuc::EditStatus::Unreachable,  fanuc::EditStatus::JointLimit,
     fanuc::EditStatus::Singular,    fanuc::EditStatus::ConfigChanged};
+
+/// The number of entries of each status, counted in one pass (EditReport::count scans the whole
+/// report per status: 11 passes over 16 MB at 100,000 points).
+class StatusCounts {
+    static_assert(static_cast<std::size_t>(fanuc::EditStatus::ConfigChanged) + 1 == std::size(all_edit_statuses),
+                  "every status has a slot: ConfigChanged is the last one");
+
+public:
+    explicit StatusCounts(const fanuc::EditReport& r) noexcept {
+        for (const auto& e : r.entries) ++n_[static_cast<std::size_t>(e.status)];
+    }
+    [[nodiscard]] std::size_t operator[](fanuc::EditStatus s) const noexcept { return n_[static_cast<std::size_t>(s)]; }
+
+private:
+    std::size_t n_[std::size(all_edit_statuses)] = {};
+};
 
 /// Prints the edit report as a pendant-style list: every group of every point, changed ones with
 /// their values before and after, then the summary line; `brief` prints the summary only.

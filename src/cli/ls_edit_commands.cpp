@@ -159,7 +159,8 @@ std::string_view status_word(EditStatus s) {
 
 std::string summary_line(const EditReport& r) {
     std::ostringstream os;
-    os << r.count(EditStatus::Changed) << " changed, " << r.count(EditStatus::Unchanged)
+    const StatusCounts n(r);
+    os << n[EditStatus::Changed] << " changed, " << n[EditStatus::Unchanged]
        << " unchanged (the shifted values print as before)";
     const std::pair<EditStatus, const char*> rest[] = {
         {EditStatus::Joint, "joint (left as is)"},
@@ -172,7 +173,7 @@ std::string summary_line(const EditReport& r) {
         {EditStatus::ConfigChanged, "changing configuration (left as is)"},
         {EditStatus::NotSelected, "not selected"}};
     for (const auto& [st, text] : rest) {
-        if (const auto n = r.count(st); n > 0) os << ", " << n << " " << text;
+        if (n[st] > 0) os << ", " << n[st] << " " << text;
     }
     return os.str();
 }
@@ -226,7 +227,7 @@ std::string join_ints(const std::set<int>& s, const char* sep) {
 }
 
 void note_nothing_changed(const EditReport& r) {
-    if (r.count(EditStatus::Changed) == 0 && r.count(EditStatus::Unchanged) == 0) {
+    if (const StatusCounts n(r); n[EditStatus::Changed] == 0 && n[EditStatus::Unchanged] == 0) {
         std::cerr << "cellframe: note: no point was selected and taught in Cartesian form, nothing changed; check "
                      "--points, --group, --uframe and --utool\n";
     }
