@@ -7,6 +7,7 @@
 #include <cellframe/fanuc/ls_edit.hpp>
 #include <cellframe/frames/frame_table.hpp>
 
+#include <exception>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -16,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 
 #include "common.hpp"
@@ -357,27 +359,62 @@ void run_frame_edit(const std::string& file, const SelectionOptions& sel_options
     const std::string html = e.report.empty()
                                  ? std::string()
                                  : report::program_edit_report(prog, r, report_info(e.command, file), e.report_what);
-    if (!out_options.dry_run) progress.stage("writing " + out.string());
-    const std::string written = finish_output(prog, out, out_options);
-    const std::string report_written =
-        e.report.empty() ? std::string() : write_report(e.report, html, out_options.force);
     const std::set<int> frames = edited_frames(prog, r, e.scope == fanuc::FrameScope::OneUframe);
     const MotionsNotEdited not_edited = motions_not_edited(prog);
-    progress.done();
-
-    if (as_json) {
-        json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
-        if (!e.report.empty()) head["report"] = e.report;
-        head = merge(merge(head, e.json_head), robot_json(r, robot, false));
-        head["motions_not_edited"] = to_json(not_edited);
-        // the joint points written by print_report_json as text, in the place robot_json leaves
-        print_report_json(head, r, prog, &r.joints);
+    const auto print_result = [&] {
+        if (as_json) {
+            json head = {{"command", e.command}, {"input", file}, {"output", output_json(out, out_options)}};
+            if (!e.report.empty()) head["report"] = e.report;
+            head = merge(merge(head, e.json_head), robot_json(r, robot, false));
+            head["motions_not_edited"] = to_json(not_edited);
+            // the joint points written by print_report_json as text, in the place robot_json leaves
+            print_report_json(head, r, prog, &r.joints);
+        } else {
+            std::cout << e.text_head(prog);
+            print_report(prog, r, brief);
+            print_robot_report(prog, r, robot, brief);
+        }
+    };
+    std::string written;
+    std::string report_written;
+    const auto write_html = [&] {
+        if (!e.report.empty()) report_written = write_report(e.report, html, out_options.force);
+    };
+    if (out_options.dry_run) {
+        written = finish_output(prog, out, out_options);
+        write_html();
+        progress.done();
+        print_result();
     } else {
-        std::cout << e.text_head(prog);
-        print_report(prog, r, brief);
-        print_robot_report(prog, r, robot, brief);
-        std::cout << printable(written) << "\n";
+        // the program is written on a second thread while the report is formatted into memory
+        // (both only read the program); the report is printed once the program is written, and not
+        // at all when the write fails, as when one ran after the other
+        progress.stage("writing " + out.string());
+        std::exception_ptr write_error;
+        std::thread writer([&] {
+            try {
+                written = finish_output(prog, out, out_options);
+            } catch (...) {
+                write_error = std::current_exception();
+            }
+        });
+        std::stringbuf held(std::ios::out);
+        std::streambuf* const real = std::cout.rdbuf(&held);
+        try {
+            print_result();
+        } catch (...) {
+            std::cout.rdbuf(real);
+            writer.join();
+            throw;
+        }
+        std::cout.rdbuf(real);
+        writer.join();
+        if (write_error) std::rethrow_exception(write_error);
+        write_html();
+        progress.done();
+        std::cout << held.view();
     }
+    if (!as_json) std::cout << printable(written) << "\n";
     if (!report_written.empty()) std::cerr << "cellframe: " << printable(report_written) << "\n";
     if (frames.size() > 1) std::cerr << "cellframe: note: " << e.several_frames_note(frames) << "\n";
     note_nothing_changed(r);

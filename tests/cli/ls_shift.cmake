@@ -229,3 +229,11 @@ file(READ ${WORK}/exp_r.ls expr)
 if(NOT expr MATCHES "P =-5\\.618391e\\+00 deg" OR NOT expr MATCHES "J1= 0\\.000000e\\+00  mm")
   cf_fail(r "a rotation writes P in exponent notation, the joint group is kept")
 endif()
+
+# ---- a write that fails after the edit prints no report: the program is written on a second thread
+# while the report is formatted into memory, and the report is printed only once the file is written
+# (/proc/self takes no new file, also for root)
+cf_run(wf ls shift ${P} --offset 1,0,0,0,0,0 --all-frames -o /proc/self/x.ls)
+cf_expect(wf RC 2 EMPTY_OUT ERR "error (IoError)" "cannot create a temporary file in")
+cf_run(wfj ls shift ${P} --offset 1,0,0,0,0,0 --all-frames -o /proc/self/x.ls --json)
+cf_expect(wfj RC 2 EMPTY_OUT ERR "error (IoError)")
