@@ -1078,3 +1078,36 @@ TEST(LsTransfer, BadFramesAndToolsAreRefused) {
                                ErrorCode::OutOfRange, {"UFRAME[12]"});
     }
 }
+
+TEST(LsEdit, AnEditCannotWriteACONFIGTheReaderWouldRefuse) {
+    // turn numbers are one digit (max_turn_number): an edit that sets 12 is refused when the text
+    // is made, naming the point, instead of a file the next read refuses
+    const std::string text = one_point(
+        "   GP1:\n\tUF : 1, UT : 1,\t\tCONFIG : 'N U T, 0, 0, 0',\n"
+        "\tX =   100.000  mm,\tY =   200.000  mm,\tZ =   300.000  mm,\n"
+        "\tW =   180.000 deg,\tP =     0.000 deg,\tR =    90.000 deg\n");
+    for (const int turn : {-12, -10, 10, 12, 100}) {
+        Program prog = parse_ls(text, "turns.ls");
+        (void)edit_points(prog, {}, [turn](const CartesianPoint& p) {
+            CartesianPoint q = p;
+            q.config.turns[2] = turn;
+            return q;
+        });
+        EXPECT_CELLFRAME_ERROR((void)to_ls_text(prog), ErrorCode::OutOfRange,
+                               {"GP1 of P[1] has CONFIG turn number " + std::to_string(turn), "-9..9"});
+    }
+    for (const int turn : {-9, -1, 1, 9}) {
+        Program prog = parse_ls(text, "turns.ls");
+        (void)edit_points(prog, {}, [turn](const CartesianPoint& p) {
+            CartesianPoint q = p;
+            q.config.turns[0] = turn;
+            return q;
+        });
+        const Program back = parse_ls(to_ls_text(prog), "back.ls");
+        EXPECT_EQ(back.positions[0].groups[0].config.turns[0], turn);
+    }
+    // letters outside N/F, U/D, T/B (a cast from a char) are refused too
+    Program prog = parse_ls(text, "turns.ls");
+    prog.positions[0].groups[0].config.wrist = static_cast<cellframe::Wrist>('X');
+    EXPECT_CELLFRAME_ERROR((void)to_ls_text(prog), ErrorCode::InvalidArgument, {"letters are not N/F, U/D, T/B"});
+}

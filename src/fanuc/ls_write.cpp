@@ -698,6 +698,33 @@ private:
 /// and a line end of `eol_size` bytes (a field widens to at most 12 characters).
 constexpr std::size_t max_item_bytes = 1 + 2 + 3 + 12 + 4 + 1;
 
+/// A CONFIG the writer is to write (a changed or new group) must be one the reader takes back:
+/// the letters N/F, U/D, T/B and turn numbers within ±max_turn_number (one digit, as
+/// controllers print them). Throws Error(InvalidArgument) / Error(OutOfRange).
+void check_writable_config(const Position& p, const PositionGroup& g) {
+    if (!g.has_config || !g.config_parsed || g.representation != Representation::Cartesian) return;
+    const Config& c = g.config;
+    const bool letters = (c.wrist == Wrist::NoFlip || c.wrist == Wrist::Flip) &&
+                         (c.elbow == Elbow::Up || c.elbow == Elbow::Down) &&
+                         (c.arm == Arm::Front || c.arm == Arm::Back);
+    if (!letters) {
+        detail::fail(ErrorCode::InvalidArgument, "GP", g.group, " of P[", p.number,
+                     "] has a CONFIG whose letters are not N/F, U/D, T/B: set Config::wrist, elbow and arm from "
+                     "their enumerations");
+    }
+    for (std::size_t k = 0; k < c.turns.size(); ++k) {
+        if (c.turns[k] < -max_turn_number || c.turns[k] > max_turn_number) {
+            detail::fail(ErrorCode::OutOfRange, "GP", g.group, " of P[", p.number, "] has CONFIG turn number ",
+                         c.turns[k], " (the ", k + 1,
+                         k == 0   ? "st"
+                         : k == 1 ? "nd"
+                                  : "rd",
+                         "): controllers print one digit per turn number, so -", max_turn_number, "..", max_turn_number,
+                         " can be written; check the edit that set it");
+        }
+    }
+}
+
 void write_group(std::string& out, const PositionGroup& g, std::string_view eol) {
     if (g.group < 1 || g.group > max_motion_groups) {
         detail::fail(ErrorCode::InvalidArgument, "a position group is GP", g.group, ": groups are GP1 to GP",
@@ -853,7 +880,10 @@ void write_position(std::string& out, const Position& p, std::string_view defaul
         // (patch_group); a group not read from a file, or whose layout changed, is regenerated
         if (!g.raw.empty() && static_cast<const GroupValues&>(g) == g.original) {
             out += g.raw;
-        } else if (!g.raw.empty() && patch_group(out, g)) {
+            continue;
+        }
+        check_writable_config(p, g);
+        if (!g.raw.empty() && patch_group(out, g)) {
             // patched
         } else {
             std::string_view geol = first_eol(g.raw);

@@ -309,9 +309,10 @@ inline constexpr std::uintmax_t max_ls_file_bytes = std::uintmax_t{256} << 20;
 /// The program as .LS text: byte-identical to the input for an unchanged program; changed
 /// points are regenerated in the controller's layout (docs/fanuc-ls.md). Throws for values that
 /// cannot be written: Error(NonFinite) for NaN or infinity, Error(OutOfRange) for a negative UF or
-/// UT number, Error(InvalidArgument) for a joint group without joints, more than 9 joints or 3
-/// extended axes, a group number outside 1..5, a point number below 1 or a comment holding a
-/// quote or a line break.
+/// UT number or a changed CONFIG with a turn number beyond ±max_turn_number (the reader would
+/// refuse it), Error(InvalidArgument) for a joint group without joints, more than 9 joints or 3
+/// extended axes, a group number outside 1..5, a point number below 1, a comment holding a
+/// quote or a line break, or CONFIG letters other than N/F, U/D, T/B.
 [[nodiscard]] std::string to_ls_text(const Program& program);
 
 /// Options of write_ls. Whatever they allow, write_ls never writes anything but a regular file or
