@@ -7,8 +7,10 @@
 /// Lossless policy: every byte read is kept. A program written back without changes is
 /// byte-identical to its input (CRLF, LF or mixed line ends, any 8-bit encoding, localised
 /// keywords, tabs and odd spacing). A position group whose values still print the same is
-/// re-emitted from its original bytes; only a changed group (or a changed point header) is
-/// regenerated, in the layout FANUC controllers write. See docs/fanuc-ls.md.
+/// re-emitted from its original bytes; in a changed group read from a file only the values that
+/// changed get new text (in the decimals and notation of the value they replace), every other
+/// byte stays; a group not read from a file is written in the layout FANUC controllers write.
+/// See docs/fanuc-ls.md.
 
 #include <array>
 #include <cstddef>
@@ -306,8 +308,9 @@ inline constexpr std::uintmax_t max_ls_file_bytes = std::uintmax_t{256} << 20;
 /// too) or when the memory runs out while it is read or parsed.
 [[nodiscard]] Program read_ls(const std::filesystem::path& path, std::uintmax_t max_bytes = max_ls_file_bytes);
 
-/// The program as .LS text: byte-identical to the input for an unchanged program; changed
-/// points are regenerated in the controller's layout (docs/fanuc-ls.md). Throws for values that
+/// The program as .LS text: byte-identical to the input for an unchanged program; in a changed
+/// group only the changed values get new text, and groups not read from a file are written in
+/// the controller's layout (docs/fanuc-ls.md). Throws for values that
 /// cannot be written: Error(NonFinite) for NaN or infinity, Error(OutOfRange) for a negative UF or
 /// UT number or a changed CONFIG with a turn number beyond ±max_turn_number (the reader would
 /// refuse it), Error(InvalidArgument) for a joint group without joints, more than 9 joints or 3
