@@ -323,6 +323,24 @@ inline std::size_t find_equals(const char* d, std::size_t from, std::size_t n) n
     return k;
 }
 
+/// The end of the value token at d[j..n): "********" (stars), or a number with an optional
+/// exponent (e, E, a sign, digits; `exponent` set). j itself when there is none.
+std::size_t value_token_end(const char* d, std::size_t j, std::size_t n, bool& stars, bool& exponent) noexcept {
+    if (j < n && d[j] == '*') {
+        while (j < n && d[j] == '*') ++j;
+        stars = true;
+        return j;
+    }
+    while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
+    if (j < n && (d[j] == 'e' || d[j] == 'E')) {
+        exponent = true;
+        ++j;
+        if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
+        while (j < n && ls_internal::is_digit(d[j])) ++j;
+    }
+    return j;
+}
+
 /// Scans a group's raw text as the reader accepted it, calling visit(token) for each token in file
 /// order (UF, UT, CONFIG, then the values); visit returns false to stop (the scan then returns
 /// true). False when the text is not as expected (the caller then writes the group regenerated).
@@ -396,18 +414,7 @@ bool scan_raw(std::string_view raw, Visit visit, bool frames) {
         const std::size_t b = j;
         bool stars = false;
         bool exponent = false;
-        if (j < n && d[j] == '*') {
-            while (j < n && d[j] == '*') ++j;
-            stars = true;
-        } else {
-            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
-            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
-                exponent = true;
-                ++j;
-                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
-                while (j < n && is_digit(d[j])) ++j;
-            }
-        }
+        j = value_token_end(d, j, n, stars, exponent);
         if (j == b) return false;
         const int slot = ax->kind == ls_internal::AxisKind::Extended ? slot_extended + ax->index - 1
                          : ax->kind == ls_internal::AxisKind::Joint  ? ax->index - 1
@@ -446,18 +453,7 @@ bool visit_recorded_values(const PositionGroup& g, Visit& visit) {
         const std::size_t b = j;
         bool stars = false;
         bool exponent = false;
-        if (j < n && d[j] == '*') {
-            while (j < n && d[j] == '*') ++j;
-            stars = true;
-        } else {
-            while (j < n && number_chars[static_cast<unsigned char>(d[j])]) ++j;
-            if (j < n && (d[j] == 'e' || d[j] == 'E')) {
-                exponent = true;
-                ++j;
-                if (j < n && (d[j] == '+' || d[j] == '-')) ++j;
-                while (j < n && ls_internal::is_digit(d[j])) ++j;
-            }
-        }
+        j = value_token_end(d, j, n, stars, exponent);
         if (!visit(RawToken{static_cast<std::uint32_t>(field), static_cast<std::uint32_t>(b),
                             static_cast<std::uint32_t>(j), static_cast<std::int8_t>(slot), stars, exponent})) {
             return true;
